@@ -1,0 +1,115 @@
+// Copyright (c) 2026 The Reeb_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The node and arc bundles of the Reeb graph, the graph type and the error type.
+
+#ifndef CGAL_REEB_GRAPH_REEB_GRAPH_TYPES_H
+#define CGAL_REEB_GRAPH_REEB_GRAPH_TYPES_H
+
+#include <CGAL/Reeb_graph_traits.h>
+#include <CGAL/Default.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/boost/graph/properties.h>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/graph_traits.hpp>
+
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+
+/// \ingroup PkgReebGraphRef
+/// The kind of critical point a node of the Reeb graph stands for.
+enum class Critical_point_type { minimum, saddle, maximum, regular };
+
+/// \ingroup PkgReebGraphRef
+/// Name of a critical point type: "minimum", "saddle", "maximum" or "regular".
+inline const char* to_string(Critical_point_type t)
+{
+  switch(t) {
+    case Critical_point_type::minimum: return "minimum";
+    case Critical_point_type::saddle:  return "saddle";
+    case Critical_point_type::maximum: return "maximum";
+    default:                           return "regular";
+  }
+}
+
+/// \ingroup PkgReebGraphRef
+/// Thrown by the functions of this package on invalid input; the message names the problem.
+class Reeb_graph_error : public std::runtime_error
+{
+public:
+  explicit Reeb_graph_error(const std::string& what) : std::runtime_error(what) {}
+};
+
+/// \ingroup PkgReebGraphRef
+/// The traits class used when none is given: `Reeb_graph_traits` over the kernel of the
+/// mesh's point type.
+template <class TriangleMesh>
+struct Default_reeb_graph_traits
+{
+  typedef typename boost::property_map<TriangleMesh, boost::vertex_point_t>::const_type Vpm;
+  typedef typename boost::property_traits<Vpm>::value_type Point;
+  typedef Reeb_graph_traits<typename Kernel_traits<Point>::Kernel> type;
+};
+
+/*!
+\ingroup PkgReebGraphRef
+The bundle of a node of the Reeb graph: one critical vertex of the input mesh.
+*/
+template <class TriangleMesh, class Traits>
+struct Reeb_graph_node
+{
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  /// the critical vertex of the input mesh
+  vertex_descriptor vertex;
+  /// its index in the vertex index map of the input mesh (the file order for meshes read from a file)
+  std::size_t vertex_index = 0;
+  /// minimum, saddle or maximum
+  Critical_point_type type = Critical_point_type::regular;
+  /// the function value at the vertex
+  typename Traits::FT value;
+  /// the position of the vertex
+  typename Traits::Point_3 point;
+  /// 1 for extrema; for a saddle whose link has 2(k+1) sign changes, k (a monkey saddle has 2)
+  int multiplicity = 0;
+  /// whether the vertex lies on the border of the mesh
+  bool on_border = false;
+};
+
+/*!
+\ingroup PkgReebGraphRef
+The bundle of an arc of the Reeb graph: one patch of the mesh cut along the critical loops.
+*/
+template <class Traits>
+struct Reeb_graph_arc
+{
+  /// the id of the patch swept by the arc, in `[0, num_edges(rg))`
+  std::size_t patch = 0;
+  /// polyline from the lower node through the barycenters of the critical loops that bound
+  /// the patch to the upper node
+  std::vector<typename Traits::Point_3> embedding;
+};
+
+/*!
+\ingroup PkgReebGraphRef
+The Reeb graph: a `boost::adjacency_list` whose arcs point upward in function value.
+*/
+template <class TriangleMesh, class Traits = Default>
+using Reeb_graph = boost::adjacency_list<
+    boost::vecS, boost::vecS, boost::bidirectionalS,
+    Reeb_graph_node<TriangleMesh,
+                    typename Default::Get<Traits, typename Default_reeb_graph_traits<TriangleMesh>::type>::type>,
+    Reeb_graph_arc<typename Default::Get<Traits, typename Default_reeb_graph_traits<TriangleMesh>::type>::type> >;
+
+/// \ingroup PkgReebGraphRef
+/// Value of the `vertex_arc_map` output for a vertex that is a node (or lies on no face).
+constexpr std::size_t no_reeb_arc = (std::numeric_limits<std::size_t>::max)();
+
+} // namespace CGAL
+
+#endif // CGAL_REEB_GRAPH_REEB_GRAPH_TYPES_H

@@ -1,0 +1,88 @@
+// Copyright (c) 2026 The Reeb_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Default model of the `ReebGraphTraits` concept.
+
+#ifndef CGAL_REEB_GRAPH_TRAITS_H
+#define CGAL_REEB_GRAPH_TRAITS_H
+
+#include <CGAL/number_utils.h>
+
+#include <cstddef>
+#include <iterator>
+
+namespace CGAL {
+
+/*!
+\ingroup PkgReebGraphRef
+
+The default model of the concept `ReebGraphTraits`. It takes its number and
+point types from a \cgal kernel and adds the comparison that defines the
+strict vertex order (simulation of simplicity).
+
+\tparam Kernel a \cgal kernel, for example
+        `Exact_predicates_inexact_constructions_kernel` or
+        `Exact_predicates_exact_constructions_kernel`.
+
+\cgalModels `ReebGraphTraits`
+*/
+template <class Kernel>
+class Reeb_graph_traits
+{
+public:
+  /// The number type of points and function values.
+  typedef typename Kernel::FT FT;
+  /// The point type.
+  typedef typename Kernel::Point_3 Point_3;
+
+  /// Strict total order on vertices: by function value, ties broken by vertex index.
+  /// Every comparison of the algorithm goes through this one predicate.
+  struct Less_in_vertex_order
+  {
+    template <class Value>
+    bool operator()(const Value& fa, std::size_t ia, const Value& fb, std::size_t ib) const
+    {
+      if(fa < fb) return true;
+      if(fb < fa) return false;
+      return ia < ib;
+    }
+  };
+
+  /// Point of the segment `[p, q]` where a linear function with values `fp`, `fq`
+  /// at its ends takes the value `level`. For a flat edge (`fp == fq`), where every
+  /// point has that value, the midpoint is returned, so the point stays inside the edge.
+  struct Construct_point_at_level
+  {
+    Point_3 operator()(const Point_3& p, const FT& fp, const Point_3& q, const FT& fq,
+                       const FT& level) const
+    {
+      typename Kernel::Construct_barycenter_3 barycenter;
+      if(fp == fq)
+        return barycenter(p, FT(1), q, FT(1));
+      const FT t = (level - fp) / (fq - fp);   // weight of q
+      return barycenter(p, FT(1) - t, q, t);
+    }
+  };
+
+  /// Barycenter of a nonempty range of points.
+  struct Construct_barycenter
+  {
+    template <class PointRange>
+    Point_3 operator()(const PointRange& points) const
+    {
+      FT x(0), y(0), z(0);
+      std::size_t n = 0;
+      for(const Point_3& p : points) { x += p.x(); y += p.y(); z += p.z(); ++n; }
+      const FT nn(static_cast<double>(n));
+      return Point_3(x / nn, y / nn, z / nn);
+    }
+  };
+
+  Less_in_vertex_order less_in_vertex_order_object() const { return Less_in_vertex_order(); }
+  Construct_point_at_level construct_point_at_level_object() const { return Construct_point_at_level(); }
+  Construct_barycenter construct_barycenter_object() const { return Construct_barycenter(); }
+};
+
+} // namespace CGAL
+
+#endif // CGAL_REEB_GRAPH_TRAITS_H

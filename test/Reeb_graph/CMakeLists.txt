@@ -1,0 +1,14 @@
+# Tests: few executables (CGAL headers compile slowly), each a ctest.
+function(reeb_graph_test name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(${name} PRIVATE Reeb_graph)
+  target_compile_definitions(${name} PRIVATE REEB_GRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+foreach(t test_reeb_graph test_scalar_functions test_input_validation)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
+    reeb_graph_test(${t})
+  endif()
+endforeach()
