@@ -1,0 +1,43 @@
+// Copyright (c) 2026 The Reeb_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Named parameters of this package that CGAL 5.5 does not list.
+//
+// CGAL's list of named parameters is closed: its chaining members are generated from
+// one header. The package's own parameters are therefore free functions in
+// `CGAL::parameters` that start a chain, which can then be continued with CGAL's names:
+//   CGAL::parameters::vertex_arc_map(arc_of).vertex_point_map(vpm)
+
+#ifndef CGAL_REEB_GRAPH_INTERNAL_PARAMETERS_H
+#define CGAL_REEB_GRAPH_INTERNAL_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+
+namespace CGAL {
+namespace Reeb_graph_np {
+enum vertex_arc_map_t { vertex_arc_map };
+enum segmentation_t { segmentation };
+} // namespace Reeb_graph_np
+
+namespace parameters {
+
+/// \ingroup PkgReebGraphRef
+/// Output: a writable vertex property map that receives, for every input vertex that is not
+/// a node, the patch id of the arc it lies in (`CGAL::no_reeb_arc` for nodes).
+template <class VertexArcMap>
+Named_function_parameters<VertexArcMap, Reeb_graph_np::vertex_arc_map_t>
+vertex_arc_map(const VertexArcMap& m)
+{ return Named_function_parameters<VertexArcMap, Reeb_graph_np::vertex_arc_map_t>(m); }
+
+/// \ingroup PkgReebGraphRef
+/// Output: a `CGAL::Reeb_graph_segmentation` object (passed by pointer) that receives the
+/// mesh cut along the critical loops and its patches.
+template <class Segmentation>
+Named_function_parameters<Segmentation*, Reeb_graph_np::segmentation_t>
+segmentation(Segmentation* s)
+{ return Named_function_parameters<Segmentation*, Reeb_graph_np::segmentation_t>(s); }
+
+} // namespace parameters
+} // namespace CGAL
+
+#endif
