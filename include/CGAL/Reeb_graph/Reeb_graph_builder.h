@@ -1,0 +1,219 @@
+// Copyright (c) 2026 The Reeb_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The builder runs the data flow of the package on one mesh for any number of functions.
+
+#ifndef CGAL_REEB_GRAPH_REEB_GRAPH_BUILDER_H
+#define CGAL_REEB_GRAPH_REEB_GRAPH_BUILDER_H
+
+#include <CGAL/Reeb_graph/Reeb_graph_types.h>
+#include <CGAL/Reeb_graph/internal/vertex_order.h>
+#include <CGAL/Reeb_graph/internal/classify_critical_points.h>
+#include <CGAL/Reeb_graph/internal/trace_critical_contours.h>
+#include <CGAL/Reeb_graph/internal/cut_along_contours.h>
+#include <CGAL/Reeb_graph/internal/label_patches.h>
+#include <CGAL/Reeb_graph/internal/assemble_reeb_graph.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <chrono>
+#include <cstddef>
+#include <sstream>
+#include <vector>
+
+namespace CGAL {
+
+/// \ingroup PkgReebGraphRef
+/// Wall-clock seconds spent in each step of the last computation.
+struct Reeb_graph_step_times
+{
+  double order = 0, classify = 0, trace = 0, cut = 0, patches = 0, assemble = 0;
+  double total() const { return order + classify + trace + cut + patches + assemble; }
+};
+
+/*!
+\ingroup PkgReebGraphRef
+
+Computes Reeb graphs of scalar functions on one triangle mesh. The work that depends on the
+mesh only (validation and a private copy of its connectivity) is done once, in the
+constructor; each call then classifies the vertices, traces the critical contours, cuts the
+copy along them and assembles the graph. This is the tool for time-varying functions;
+`compute_reeb_graph()` is one call of it.
+
+\tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+\tparam Traits a model of `ReebGraphTraits`; by default `Reeb_graph_traits` over the kernel
+        of the mesh's points
+*/
+template <class TriangleMesh, class Traits_ = Default>
+class Reeb_graph_builder
+{
+public:
+  typedef typename Default::Get<Traits_, typename Default_reeb_graph_traits<TriangleMesh>::type>::type Traits;
+  typedef typename Traits::Point_3 Point_3;
+  /// The mesh cut along the critical loops: a `Surface_mesh` whose first vertices and faces
+  /// are those of the input, in the order of the input's vertex and face indices.
+  typedef Surface_mesh<Point_3> Cut_mesh;
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor input_vertex_descriptor;
+
+  /*!
+    prepares the computation on `tm`, which must outlive the builder and stay unchanged.
+    \cgalNamedParamsBegin
+      \cgalParamNBegin{vertex_point_map} \cgalParamDescription{the points of the vertices of `tm`}
+        \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`} \cgalParamNEnd
+      \cgalParamNBegin{vertex_index_map} \cgalParamDescription{a map from the vertices of `tm` to
+        `[0, num_vertices(tm))`; node and vertex ids of the results refer to it}
+        \cgalParamDefault{an automatically indexed internal map} \cgalParamNEnd
+      \cgalParamNBegin{geom_traits} \cgalParamDescription{an instance of `Traits`} \cgalParamNEnd
+    \cgalNamedParamsEnd
+    \throws Reeb_graph_error if a face is not a triangle or a vertex is not manifold.
+  */
+  template <class NamedParameters = parameters::Default_named_parameters>
+  explicit Reeb_graph_builder(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
+    : traits_(parameters::choose_parameter<Traits>(parameters::get_parameter(np, internal_np::geom_traits)))
+  {
+    copy_input(tm, np);
+    check_manifold_vertices();
+  }
+
+  /*!
+    computes the Reeb graph of the function `f` (a `ReadablePropertyMap` from the vertices of
+    the mesh to a number type convertible to `Traits::FT`) into `rg`, which is cleared first.
+    Its type is `Reeb_graph<TriangleMesh, Traits>` or any `boost::adjacency_list` with the
+    same bundles.
+    \throws Reeb_graph_error if `f` is not finite at a vertex.
+  */
+  template <class VertexScalarMap, class ReebGraph>
+  void operator()(VertexScalarMap f, ReebGraph& rg)
+  {
+    typedef typename boost::property_traits<VertexScalarMap>::value_type Value;
+    typedef Reeb_graph_internal::Vertex_order<Value, Traits> Order;
+    Order order;
+    auto t = std::chrono::steady_clock::now();
+    auto lap = [&t](double& slot) {
+      const auto now = std::chrono::steady_clock::now();
+      slot = std::chrono::duration<double>(now - t).count();
+      t = now;
+    };
+    order.assign(input_vertex_, f);
+    lap(times_.order);
+    Reeb_graph_internal::classify_vertices(base_, order, classes_);
+    lap(times_.classify);
+    contours_.clear();
+    for(std::size_t v = 0; v < classes_.size(); ++v)
+      if(classes_[v].type == Critical_point_type::saddle)
+        Reeb_graph_internal::trace_saddle_contours(vertex_descriptor(v), base_, order, contours_);
+    lap(times_.trace);
+    Reeb_graph_internal::Contour_cutter<Traits, Order>(base_, order, traits_)(contours_, cut_);
+    lap(times_.cut);
+    const std::size_t patches = Reeb_graph_internal::label_patches(cut_);
+    lap(times_.patches);
+    assembly_ = Reeb_graph_internal::Reeb_graph_assembler<Traits, Order, input_vertex_descriptor>(
+        cut_, patches, order, classes_, contours_, input_vertex_, traits_)(rg);
+    lap(times_.assemble);
+  }
+
+  /// The input vertex of index `i`.
+  input_vertex_descriptor input_vertex(std::size_t i) const { return input_vertex_[i]; }
+  /// Number of input vertices.
+  std::size_t number_of_input_vertices() const { return input_vertex_.size(); }
+
+  /// The mesh of the last computation cut along its critical loops, with the face property
+  /// `"f:patch"` (the patch of each face, before the merge of patches through saddles that are
+  /// not nodes) and the edge property `"e:contour"`.
+  const Cut_mesh& cut_mesh() const { return cut_.mesh; }
+  /// The arc (its `patch` id) of every face of `cut_mesh()`.
+  std::size_t arc_of_face(typename Cut_mesh::Face_index f) const
+  { return assembly_.arc_of_patch[patch_map()[f]]; }
+  /// The arc (its `patch` id) an input vertex lies in, or `no_reeb_arc` for nodes and
+  /// vertices on no face.
+  std::size_t arc_of_vertex(std::size_t i) const
+  {
+    if(assembly_.node_of_vertex[i] != Reeb_graph_internal::none || classes_[i].isolated) return no_reeb_arc;
+    const auto h = halfedge(vertex_descriptor(i), cut_.mesh);
+    const auto h_face = is_border(h, cut_.mesh) ? opposite(next(h, cut_.mesh), cut_.mesh) : h;
+    return arc_of_face(face(h_face, cut_.mesh));
+  }
+  /// The time of each step of the last computation.
+  const Reeb_graph_step_times& step_times() const { return times_; }
+  /// Number of critical contours (loops and border arcs) traced by the last computation.
+  std::size_t number_of_critical_contours() const { return contours_.size(); }
+  /// Total number of edges crossed by the critical contours of the last computation.
+  std::size_t critical_contour_length() const
+  {
+    std::size_t L = 0;
+    for(const auto& c : contours_) L += c.crossed.size();
+    return L;
+  }
+
+private:
+  typedef typename Cut_mesh::Vertex_index vertex_descriptor;
+
+  template <class NamedParameters>
+  void copy_input(const TriangleMesh& tm, const NamedParameters& np)
+  {
+    if(!is_triangle_mesh(tm)) throw Reeb_graph_error("the mesh has faces that are not triangles");
+    auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
+                                            get_const_property_map(vertex_point, tm));
+    auto vim = get_initialized_vertex_index_map(tm, np);
+    const std::size_t n = num_vertices(tm);
+    input_vertex_.assign(n, input_vertex_descriptor());
+    std::vector<Point_3> points(n);
+    for(auto v : vertices(tm)) {
+      const std::size_t i = get(vim, v);
+      if(i >= n) throw Reeb_graph_error("the vertex index map is not a bijection onto [0, num_vertices)");
+      input_vertex_[i] = v;
+      points[i] = Point_3(get(vpm, v));
+    }
+    base_.clear();
+    base_.reserve(n, num_edges(tm), num_faces(tm));
+    for(const Point_3& p : points) base_.add_vertex(p);
+    std::size_t fi = 0;
+    for(auto f : faces(tm)) {
+      const auto h = halfedge(f, tm);
+      const vertex_descriptor a(get(vim, source(h, tm))), b(get(vim, target(h, tm))),
+                              c(get(vim, target(next(h, tm), tm)));
+      if(base_.add_face(a, b, c) == Cut_mesh::null_face()) {
+        std::ostringstream os;
+        os << "face " << fi << " (" << std::size_t(a) << ", " << std::size_t(b) << ", " << std::size_t(c)
+           << ") makes the surface non-manifold";
+        throw Reeb_graph_error(os.str());
+      }
+      ++fi;
+    }
+  }
+
+  // A vertex whose faces form several fans around it has no single link to classify.
+  void check_manifold_vertices() const
+  {
+    std::vector<std::size_t> incoming(num_vertices(base_), 0);
+    for(auto h : halfedges(base_)) ++incoming[std::size_t(target(h, base_))];
+    for(auto v : vertices(base_)) {
+      if(halfedge(v, base_) == Cut_mesh::null_halfedge()) continue;
+      std::size_t around = 0;
+      for(auto h : halfedges_around_target(halfedge(v, base_), base_)) { (void)h; ++around; }
+      if(around != incoming[std::size_t(v)]) {
+        std::ostringstream os;
+        os << "vertex " << std::size_t(v) << " is not manifold (its faces form several fans)";
+        throw Reeb_graph_error(os.str());
+      }
+    }
+  }
+
+  typename Cut_mesh::template Property_map<typename Cut_mesh::Face_index, std::size_t> patch_map() const
+  { return cut_.mesh.template property_map<typename Cut_mesh::Face_index, std::size_t>("f:patch").first; }
+
+  Traits traits_;
+  std::vector<input_vertex_descriptor> input_vertex_;
+  Cut_mesh base_;
+  std::vector<Reeb_graph_internal::Vertex_class> classes_;
+  std::vector<Reeb_graph_internal::Critical_contour<Cut_mesh> > contours_;
+  Reeb_graph_internal::Cut_mesh<Point_3> cut_;
+  Reeb_graph_internal::Assembly assembly_;
+  Reeb_graph_step_times times_;
+};
+
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,86 @@
+// Copyright (c) 2026 The Reeb_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Step 2 of the data flow: classification of every vertex from its link (Banchoff).
+
+#ifndef CGAL_REEB_GRAPH_INTERNAL_CLASSIFY_CRITICAL_POINTS_H
+#define CGAL_REEB_GRAPH_INTERNAL_CLASSIFY_CRITICAL_POINTS_H
+
+#include <CGAL/Reeb_graph/Reeb_graph_types.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Reeb_graph_internal {
+
+struct Vertex_class
+{
+  Critical_point_type type = Critical_point_type::regular;
+  int multiplicity = 0;
+  bool on_border = false;
+  bool isolated = false;   // no incident face: not part of the surface
+};
+
+// The incoming halfedge of `v` that ends its rotation: for a border vertex the one on the
+// border, so that walking around `v` from the next one visits the link as a path.
+template <class Mesh>
+typename boost::graph_traits<Mesh>::halfedge_descriptor
+last_incoming_halfedge(typename boost::graph_traits<Mesh>::vertex_descriptor v, const Mesh& m)
+{
+  const auto h0 = halfedge(v, m);
+  for(auto h : halfedges_around_target(h0, m))
+    if(is_border(h, m)) return h;
+  return h0;
+}
+
+// The face between the link vertices source(h) and target(next(h)) is face(h): a link edge
+// is a sign change when the level of v separates its two ends. For a border vertex the link
+// is a path and the border "face" is skipped.
+template <class Mesh, class Order>
+Vertex_class classify_vertex(typename boost::graph_traits<Mesh>::vertex_descriptor v,
+                             const Mesh& m, const Order& order)
+{
+  Vertex_class c;
+  if(halfedge(v, m) == boost::graph_traits<Mesh>::null_halfedge()) { c.isolated = true; return c; }
+  const std::size_t iv = v;
+  int changes = 0;
+  bool first_lower = false, any_face = false;
+  const auto last = last_incoming_halfedge(v, m);
+  for(auto h : halfedges_around_target(last, m)) {
+    if(is_border(h, m)) { c.on_border = true; continue; }
+    const bool a_lower = order.less(std::size_t(source(h, m)), iv);
+    const bool b_lower = order.less(std::size_t(target(next(h, m), m)), iv);
+    if(!any_face) { first_lower = a_lower; any_face = true; }
+    if(a_lower != b_lower) ++changes;
+  }
+  if(!any_face) { c.isolated = true; return c; }
+  if(changes == 0) {
+    c.type = first_lower ? Critical_point_type::maximum : Critical_point_type::minimum;
+    c.multiplicity = 1;
+  } else if(!c.on_border) {
+    // A closed link with 2k sign changes: k lower and k upper sectors.
+    if(changes > 2) { c.type = Critical_point_type::saddle; c.multiplicity = changes / 2 - 1; }
+  } else if(changes >= 2) {
+    // A path link with r = changes + 1 runs; the larger side has ceil(r / 2) of them.
+    c.type = Critical_point_type::saddle;
+    c.multiplicity = (changes + 2) / 2 - 1;
+  }
+  return c;
+}
+
+// Classification of all vertices, indexed by vertex index.
+template <class Mesh, class Order>
+void classify_vertices(const Mesh& m, const Order& order, std::vector<Vertex_class>& classes)
+{
+  classes.assign(num_vertices(m), Vertex_class());
+  for(auto v : vertices(m))
+    classes[std::size_t(v)] = classify_vertex(v, m, order);
+}
+
+} // namespace Reeb_graph_internal
+} // namespace CGAL
+
+#endif
