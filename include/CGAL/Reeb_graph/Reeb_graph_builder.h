@@ -18,7 +18,9 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <chrono>
+#include <random>
 #include <cstddef>
 #include <sstream>
 #include <vector>
@@ -101,9 +103,8 @@ public:
     Reeb_graph_internal::classify_vertices(base_, order, classes_);
     lap(times_.classify);
     contours_.clear();
-    for(std::size_t v = 0; v < classes_.size(); ++v)
-      if(classes_[v].type == Critical_point_type::saddle)
-        Reeb_graph_internal::trace_saddle_contours(vertex_descriptor(v), base_, order, contours_);
+    for(std::size_t v : saddles_in_processing_order())
+      Reeb_graph_internal::trace_saddle_contours(vertex_descriptor(v), base_, order, contours_);
     lap(times_.trace);
     Reeb_graph_internal::Contour_cutter<Traits, Order>(base_, order, traits_)(contours_, cut_);
     lap(times_.cut);
@@ -113,6 +114,11 @@ public:
         cut_, patches, order, classes_, contours_, input_vertex_, traits_)(rg);
     lap(times_.assemble);
   }
+
+  /// Makes the next computations process the saddles in a pseudo-random order drawn from
+  /// `seed` (0: by vertex index, the default). The result does not depend on that order; this
+  /// exists to check that it does not.
+  void set_saddle_order_seed(unsigned seed) { saddle_order_seed_ = seed; }
 
   /// The input vertex of index `i`.
   input_vertex_descriptor input_vertex(std::size_t i) const { return input_vertex_[i]; }
@@ -201,6 +207,15 @@ private:
     }
   }
 
+  std::vector<std::size_t> saddles_in_processing_order() const
+  {
+    std::vector<std::size_t> saddles;
+    for(std::size_t v = 0; v < classes_.size(); ++v)
+      if(classes_[v].type == Critical_point_type::saddle) saddles.push_back(v);
+    if(saddle_order_seed_ != 0) std::shuffle(saddles.begin(), saddles.end(), std::mt19937(saddle_order_seed_));
+    return saddles;
+  }
+
   typename Cut_mesh::template Property_map<typename Cut_mesh::Face_index, std::size_t> patch_map() const
   { return cut_.mesh.template property_map<typename Cut_mesh::Face_index, std::size_t>("f:patch").first; }
 
@@ -212,6 +227,7 @@ private:
   Reeb_graph_internal::Cut_mesh<Point_3> cut_;
   Reeb_graph_internal::Assembly assembly_;
   Reeb_graph_step_times times_;
+  unsigned saddle_order_seed_ = 0;
 };
 
 } // namespace CGAL

@@ -110,6 +110,24 @@ using Reeb_graph = boost::adjacency_list<
 /// Value of the `vertex_arc_map` output for a vertex that is a node (or lies on no face).
 constexpr std::size_t no_reeb_arc = (std::numeric_limits<std::size_t>::max)();
 
+/// \ingroup PkgReebGraphRef
+/// The number of independent cycles of the graph: arcs - nodes + connected components.
+template <class ReebGraph>
+std::size_t number_of_loops(const ReebGraph& rg)
+{
+  if(num_vertices(rg) == 0) return 0;
+  // Components of the undirected graph, by union-find over the arcs.
+  std::vector<std::size_t> parent(num_vertices(rg));
+  for(std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto find = [&parent](std::size_t x) { while(parent[x] != x) x = parent[x] = parent[parent[x]]; return x; };
+  std::size_t components = parent.size();
+  for(auto [e, end] = edges(rg); e != end; ++e) {
+    const std::size_t a = find(source(*e, rg)), b = find(target(*e, rg));
+    if(a != b) { parent[a] = b; --components; }
+  }
+  return num_edges(rg) + components - num_vertices(rg);
+}
+
 } // namespace CGAL
 
 #endif // CGAL_REEB_GRAPH_REEB_GRAPH_TYPES_H

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs, with apt-get, the Debian 12 packages the build needs that are missing.
+set -euo pipefail
+packages=(g++ make cmake ccache libcgal-dev libeigen3-dev libboost-dev libboost-graph-dev
+          libgmp-dev libmpfr-dev libspectra-dev libtbb-dev "$@")
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+echo "installing: ${missing[*]}"
+sudo=""
+[ "$(id -u)" -ne 0 ] && sudo="sudo"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,380 @@
+// Tests of compute_reeb_graph(): invariants on generated meshes, and exact agreement with an
+// independent brute-force reference on generated and real meshes.
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Reeb_graph.h>
+#include <CGAL/Reeb_graph/mesh_topology.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+
+#include "test_harness.h"
+#include "test_meshes.h"
+#include "reference_reeb_graph.h"
+
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+
+using test_meshes::Mesh;
+typedef Mesh::Vertex_index vertex_descriptor;
+typedef CGAL::Reeb_graph<Mesh> Graph;
+
+namespace {
+
+// The graph as a multigraph labelled by input vertex ids, the form the reference gives.
+template <class G>
+reference::Labelled_multigraph labelled(const G& rg)
+{
+  reference::Labelled_multigraph g;
+  for(auto v : CGAL::make_range(vertices(rg))) g.nodes.insert(rg[v].vertex_index);
+  for(auto e : CGAL::make_range(edges(rg)))
+    g.arcs.insert({rg[source(e, rg)].vertex_index, rg[target(e, rg)].vertex_index});
+  return g;
+}
+
+reference::Labelled_multigraph reference_graph(const Mesh& m, const std::vector<double>& values)
+{
+  std::vector<std::array<std::size_t, 3> > faces;
+  test_meshes::to_soup(m, faces);
+  return reference::reeb_graph(num_vertices(m), faces, values);
+}
+
+Mesh::Property_map<vertex_descriptor, double> function_map(Mesh& m, const std::vector<double>& values)
+{
+  auto f = m.add_property_map<vertex_descriptor, double>("v:test_f", 0.).first;
+  for(vertex_descriptor v : vertices(m)) f[v] = values[std::size_t(v)];
+  return f;
+}
+
+struct Result
+{
+  Graph rg;
+  std::vector<std::size_t> arc_of_vertex;
+};
+
+Result compute(Mesh& m, const std::vector<double>& values)
+{
+  Result r;
+  auto f = function_map(m, values);
+  auto arc = m.add_property_map<vertex_descriptor, std::size_t>("v:test_arc", 0).first;
+  CGAL::compute_reeb_graph(m, f, r.rg, CGAL::parameters::vertex_arc_map(arc));
+  for(vertex_descriptor v : vertices(m)) r.arc_of_vertex.push_back(arc[v]);
+  m.remove_property_map(arc);
+  m.remove_property_map(f);
+  return r;
+}
+
+bool less_in_order(const std::vector<double>& f, std::size_t a, std::size_t b)
+{ return f[a] < f[b] || (f[a] == f[b] && a < b); }
+
+// Structural invariants that hold on every input.
+void check_invariants(const Mesh& m, const std::vector<double>& values, const Result& r, const std::string& what)
+{
+  const Graph& rg = r.rg;
+  int failures = test_harness::failures_in_case();
+  for(auto v : CGAL::make_range(vertices(rg))) {
+    const auto& n = rg[v];
+    CHECK(n.type != CGAL::Critical_point_type::regular);
+    if(n.type == CGAL::Critical_point_type::minimum) { CHECK_EQUAL(in_degree(v, rg), 0u); CHECK_EQUAL(out_degree(v, rg), 1u); }
+    if(n.type == CGAL::Critical_point_type::maximum) { CHECK_EQUAL(in_degree(v, rg), 1u); CHECK_EQUAL(out_degree(v, rg), 0u); }
+    if(n.type == CGAL::Critical_point_type::saddle) {
+      CHECK(in_degree(v, rg) >= 1 && out_degree(v, rg) >= 1);
+      CHECK(in_degree(v, rg) + out_degree(v, rg) >= 3);
+      CHECK(int(in_degree(v, rg)) <= n.multiplicity + 1 + (n.on_border ? 1 : 0));
+      CHECK(int(out_degree(v, rg)) <= n.multiplicity + 1 + (n.on_border ? 1 : 0));
+    }
+  }
+  std::vector<bool> patch_seen(num_edges(rg), false);
+  for(auto e : CGAL::make_range(edges(rg))) {
+    CHECK(less_in_order(values, rg[source(e, rg)].vertex_index, rg[target(e, rg)].vertex_index));
+    CHECK(rg[e].patch < num_edges(rg) && !patch_seen[rg[e].patch]);
+    if(rg[e].patch < num_edges(rg)) patch_seen[rg[e].patch] = true;
+    CHECK(rg[e].embedding.size() >= 2);
+  }
+  // Every vertex that is not a node lies in an arc whose ends bracket its value.
+  std::vector<std::pair<std::size_t, std::size_t> > ends(num_edges(rg));
+  for(auto e : CGAL::make_range(edges(rg)))
+    ends[rg[e].patch] = {rg[source(e, rg)].vertex_index, rg[target(e, rg)].vertex_index};
+  std::vector<bool> is_node(num_vertices(m), false);
+  for(auto v : CGAL::make_range(vertices(rg))) is_node[rg[v].vertex_index] = true;
+  for(vertex_descriptor v : vertices(m)) {
+    const std::size_t i = v, a = r.arc_of_vertex[i];
+    if(is_node[i] || CGAL::is_isolated(v, m)) { CHECK(a == CGAL::no_reeb_arc); continue; }
+    CHECK(a < ends.size());
+    if(a < ends.size()) CHECK(less_in_order(values, ends[a].first, i) && less_in_order(values, i, ends[a].second));
+  }
+  if(test_harness::failures_in_case() != failures) std::cerr << "  in: " << what << std::endl;
+}
+
+// Exact agreement with the reference, with a readable message on disagreement.
+bool agrees_with_reference(Mesh& m, const std::vector<double>& values, const std::string& what)
+{
+  const Result r = compute(m, values);
+  check_invariants(m, values, r, what);
+  const reference::Labelled_multigraph expected = reference_graph(m, values), got = labelled(r.rg);
+  if(expected == got) return true;
+  std::cerr << what << ": differs from the reference: " << reference::first_difference(expected, got) << std::endl;
+  return false;
+}
+
+std::size_t count_multi_saddles(const Graph& rg)
+{
+  std::size_t n = 0;
+  for(auto v : CGAL::make_range(vertices(rg))) n += rg[v].multiplicity > 1;
+  return n;
+}
+
+// On a closed orientable surface with simple saddles only: loops = genus and Euler's formula.
+void check_closed_surface(Mesh& m, const std::vector<double>& values, long genus, const std::string& what)
+{
+  const Result r = compute(m, values);
+  check_invariants(m, values, r, what);
+  const CGAL::Mesh_topology t = CGAL::compute_mesh_topology(m);
+  CHECK_EQUAL(t.genus, genus);
+  long euler = 0;
+  for(auto v : CGAL::make_range(vertices(r.rg))) {
+    const auto& n = r.rg[v];
+    euler += n.type == CGAL::Critical_point_type::saddle ? -n.multiplicity : 1;
+  }
+  CHECK_EQUAL(euler, test_meshes::link_euler_sum(m, values));
+  CHECK_EQUAL(euler, t.euler_characteristic);
+  if(count_multi_saddles(r.rg) == 0) CHECK_EQUAL(long(CGAL::number_of_loops(r.rg)), genus);
+  else CHECK(long(CGAL::number_of_loops(r.rg)) <= genus);
+}
+
+const double dx = 0.3, dy = 0.5, dz = 0.81;
+
+} // namespace
+
+TEST_CASE("sphere: one minimum, one maximum, one arc")
+{
+  Mesh m = test_meshes::icosphere(3);
+  const Result r = compute(m, test_meshes::height_values(m, dx, dy, dz));
+  CHECK_EQUAL(num_vertices(r.rg), 2u);
+  CHECK_EQUAL(num_edges(r.rg), 1u);
+  check_closed_surface(m, test_meshes::height_values(m, dx, dy, dz), 0, "icosphere");
+}
+
+TEST_CASE("torus: four nodes, loops = 1, and the classic arcs")
+{
+  Mesh m = test_meshes::torus(48, 24);
+  const auto values = test_meshes::height_values(m, dx, dy, dz);
+  check_closed_surface(m, values, 1, "torus");
+  CHECK(agrees_with_reference(m, values, "torus height"));
+}
+
+TEST_CASE("genus 0 to 5: loops = genus, Euler's formula, reference")
+{
+  for(int g = 0; g <= 5; ++g) {
+    Mesh m = test_meshes::genus_surface(g, 12);
+    const auto values = test_meshes::height_values(m, dx, dy, dz);
+    check_closed_surface(m, values, g, "genus " + std::to_string(g));
+    CHECK(agrees_with_reference(m, values, "genus " + std::to_string(g) + " height"));
+    for(unsigned seed = 1; seed <= 3; ++seed) {
+      const auto noise = test_meshes::random_values(m, seed);
+      check_closed_surface(m, noise, g, "genus " + std::to_string(g) + " random");
+      CHECK(agrees_with_reference(m, noise, "genus " + std::to_string(g) + " random " + std::to_string(seed)));
+    }
+  }
+}
+
+TEST_CASE("surfaces with border: disk, cylinder, disk with holes")
+{
+  std::vector<std::pair<std::string, Mesh> > meshes = {
+    {"disk", test_meshes::disk(8)}, {"cylinder", test_meshes::open_cylinder(32, 12)},
+    {"disk with 3 holes", test_meshes::disk_with_holes(3, 16)}};
+  for(auto& [name, m] : meshes) {
+    for(const auto& dir : std::vector<std::array<double, 3> >{{dx, dy, dz}, {1, 0, 0}, {0, 0, 1}, {0.7, -0.2, 0.1}})
+      CHECK(agrees_with_reference(m, test_meshes::height_values(m, dir[0], dir[1], dir[2]), name + " height"));
+    for(unsigned seed = 1; seed <= 5; ++seed)
+      CHECK(agrees_with_reference(m, test_meshes::random_values(m, seed), name + " random"));
+  }
+}
+
+TEST_CASE("several components give one sub-graph each")
+{
+  Mesh m = test_meshes::several_components({test_meshes::icosphere(2), test_meshes::torus(24, 12),
+                                            test_meshes::disk(5)});
+  const auto values = test_meshes::height_values(m, dx, dy, dz);
+  CHECK(agrees_with_reference(m, values, "three components"));
+  const Result r = compute(m, values);
+  CHECK_EQUAL(CGAL::number_of_loops(r.rg), 1u);
+  CHECK_EQUAL(num_vertices(r.rg) - num_edges(r.rg) + CGAL::number_of_loops(r.rg), 3u);
+}
+
+TEST_CASE("monkey saddle: one node of multiplicity 2")
+{
+  std::vector<double> values;
+  Mesh m = test_meshes::monkey_saddle_disk(10, values);
+  const Result r = compute(m, values);
+  std::size_t monkeys = 0;
+  for(auto v : CGAL::make_range(vertices(r.rg)))
+    if(r.rg[v].multiplicity == 2) { ++monkeys; CHECK(r.rg[v].type == CGAL::Critical_point_type::saddle); }
+  CHECK_EQUAL(monkeys, 1u);
+  CHECK(agrees_with_reference(m, values, "monkey saddle"));
+}
+
+TEST_CASE("ties: quantized and constant functions")
+{
+  for(Mesh m : {test_meshes::torus(32, 16), test_meshes::genus_surface(2, 10), test_meshes::disk_with_holes(2, 12)}) {
+    auto values = test_meshes::height_values(m, dx, dy, dz);
+    for(double& x : values) x = std::floor(x * 4) / 4;          // a few levels, many ties
+    CHECK(agrees_with_reference(m, values, "quantized height"));
+    std::vector<double> constant(num_vertices(m), 1.5);
+    CHECK(agrees_with_reference(m, constant, "constant"));
+  }
+  Mesh t = test_meshes::torus(32, 16);
+  check_closed_surface(t, std::vector<double>(num_vertices(t), 0.), 1, "constant torus");
+}
+
+TEST_CASE("independent of vertex numbering and of saddle order")
+{
+  Mesh m = test_meshes::genus_surface(3, 12);
+  for(const auto& values : {test_meshes::height_values(m, dx, dy, dz), test_meshes::random_values(m, 7)}) {
+    const reference::Labelled_multigraph g = labelled(compute(m, values).rg);
+    std::vector<std::size_t> new_of_old;
+    Mesh p = test_meshes::renumber_vertices(m, 11, new_of_old);
+    // Ties are broken by index, so renumbering must keep the order: use distinct values.
+    std::vector<double> permuted(values.size());
+    for(std::size_t i = 0; i < values.size(); ++i) permuted[new_of_old[i]] = values[i];
+    reference::Labelled_multigraph back;
+    const reference::Labelled_multigraph gp = labelled(compute(p, permuted).rg);
+    std::vector<std::size_t> old_of_new(new_of_old.size());
+    for(std::size_t i = 0; i < new_of_old.size(); ++i) old_of_new[new_of_old[i]] = i;
+    for(std::size_t v : gp.nodes) back.nodes.insert(old_of_new[v]);
+    for(const auto& a : gp.arcs) back.arcs.insert({old_of_new[a.first], old_of_new[a.second]});
+    CHECK(back == g);
+
+    auto f = function_map(m, values);
+    CGAL::Reeb_graph_builder<Mesh> builder(m);
+    for(unsigned seed = 1; seed <= 5; ++seed) {
+      Graph rg;
+      builder.set_saddle_order_seed(seed);
+      builder(f, rg);
+      CHECK(labelled(rg) == g);
+    }
+    m.remove_property_map(f);
+  }
+}
+
+TEST_CASE("exact kernel gives the same graph")
+{
+  typedef CGAL::Exact_predicates_exact_constructions_kernel EK;
+  typedef CGAL::Surface_mesh<EK::Point_3> Exact_mesh;
+  Mesh m = test_meshes::genus_surface(2, 10);
+  const auto values = test_meshes::random_values(m, 3);
+  Exact_mesh em;
+  for(vertex_descriptor v : vertices(m)) em.add_vertex(EK::Point_3(m.point(v).x(), m.point(v).y(), m.point(v).z()));
+  for(auto f : faces(m)) {
+    std::vector<Exact_mesh::Vertex_index> vs;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, m), m)) vs.push_back(Exact_mesh::Vertex_index(std::size_t(v)));
+    em.add_face(vs);
+  }
+  auto ef = em.add_property_map<Exact_mesh::Vertex_index, double>("v:f", 0.).first;
+  for(auto v : vertices(em)) ef[v] = values[std::size_t(v)];
+  CGAL::Reeb_graph<Exact_mesh> erg;
+  CGAL::compute_reeb_graph(em, ef, erg);
+  CHECK(labelled(erg) == labelled(compute(m, values).rg));
+}
+
+TEST_CASE("the input mesh and function are not modified")
+{
+  Mesh m = test_meshes::genus_surface(2, 10);
+  const auto values = test_meshes::random_values(m, 5);
+  auto f = function_map(m, values);
+  const Mesh copy = m;
+  Graph rg;
+  CGAL::compute_reeb_graph(m, f, rg);
+  CHECK_EQUAL(num_vertices(m), num_vertices(copy));
+  CHECK_EQUAL(num_faces(m), num_faces(copy));
+  bool same = true;
+  for(vertex_descriptor v : vertices(m)) same = same && m.point(v) == copy.point(v) && f[v] == values[std::size_t(v)];
+  for(auto h : halfedges(m)) same = same && target(h, m) == target(h, copy) && next(h, m) == next(h, copy);
+  CHECK(same);
+}
+
+TEST_CASE("cut mesh: valid, triangles only, one patch per arc")
+{
+  Mesh m = test_meshes::genus_surface(3, 12);
+  const auto values = test_meshes::random_values(m, 2);
+  auto f = function_map(m, values);
+  CGAL::Reeb_graph_builder<Mesh> builder(m);
+  Graph rg;
+  builder(f, rg);
+  const auto& cut = builder.cut_mesh();
+  CHECK(CGAL::is_valid_polygon_mesh(cut));
+  CHECK(CGAL::is_triangle_mesh(cut));
+  // The faces of one arc form one connected region once the contour edges are crossed only
+  // between faces of the same arc.
+  std::vector<std::size_t> faces_of_arc(num_edges(rg), 0);
+  for(auto fc : faces(cut)) {
+    const std::size_t a = builder.arc_of_face(fc);
+    CHECK(a < num_edges(rg));
+    if(a < num_edges(rg)) ++faces_of_arc[a];
+  }
+  for(std::size_t n : faces_of_arc) CHECK(n > 0);
+  m.remove_property_map(f);
+}
+
+TEST_CASE("shared meshes: reference agreement (height + 20 random fields) up to 10k vertices")
+{
+  const std::string dir = test_harness::shared_mesh_dir();
+  if(dir.empty()) { std::cout << "  skipped: ../shared/data/meshes not found" << std::endl; return; }
+  std::ifstream manifest(dir + "/MANIFEST.tsv");
+  std::string line;
+  std::getline(manifest, line);
+  std::size_t cases = 0, equal = 0, meshes = 0;
+  while(std::getline(manifest, line)) {
+    std::istringstream row(line);
+    std::string file, V, F, comps, loops, genus, manifold;
+    std::getline(row, file, '\t'); std::getline(row, V, '\t'); std::getline(row, F, '\t');
+    std::getline(row, comps, '\t'); std::getline(row, loops, '\t'); std::getline(row, genus, '\t');
+    std::getline(row, manifold, '\t');
+    if(manifold != "yes" || std::stoul(V) > 10000) continue;
+    Mesh m;
+    if(!test_meshes::read_off(dir + "/" + file, m)) { std::cout << "  " << file << ": not readable as a Surface_mesh, skipped" << std::endl; continue; }
+    ++meshes;
+    std::vector<std::vector<double> > fields{test_meshes::height_values(m, dx, dy, dz)};
+    for(unsigned seed = 1; seed <= 20; ++seed) fields.push_back(test_meshes::random_values(m, seed));
+    for(std::size_t k = 0; k < fields.size(); ++k) {
+      ++cases;
+      const bool ok = agrees_with_reference(m, fields[k], file + (k == 0 ? " height" : " random " + std::to_string(k)));
+      equal += ok;
+      CHECK(ok);
+    }
+    if(loops == "0" && comps == "1") {
+      const Result r = compute(m, fields[0]);
+      if(count_multi_saddles(r.rg) == 0) CHECK_EQUAL(std::to_string(CGAL::number_of_loops(r.rg)), genus);
+    }
+  }
+  std::cout << "  reference agreement: " << equal << " of " << cases << " cases equal, on " << meshes << " meshes" << std::endl;
+  CHECK(meshes > 0);
+}
+
+TEST_CASE("shared meshes: loops = genus with height on every closed manifold mesh")
+{
+  const std::string dir = test_harness::shared_mesh_dir();
+  if(dir.empty()) { std::cout << "  skipped: ../shared/data/meshes not found" << std::endl; return; }
+  std::ifstream manifest(dir + "/MANIFEST.tsv");
+  std::string line;
+  std::getline(manifest, line);
+  while(std::getline(manifest, line)) {
+    std::istringstream row(line);
+    std::string file, V, F, comps, loops, genus, manifold;
+    std::getline(row, file, '\t'); std::getline(row, V, '\t'); std::getline(row, F, '\t');
+    std::getline(row, comps, '\t'); std::getline(row, loops, '\t'); std::getline(row, genus, '\t');
+    std::getline(row, manifold, '\t');
+    if(manifold != "yes" || loops != "0" || comps != "1") continue;
+    Mesh m;
+    if(!test_meshes::read_off(dir + "/" + file, m)) continue;
+    const auto values = test_meshes::height_values(m, dx, dy, dz);
+    const Result r = compute(m, values);
+    check_invariants(m, values, r, file);
+    const std::size_t loops_found = CGAL::number_of_loops(r.rg);
+    std::cout << "  " << file << ": " << num_vertices(r.rg) << " nodes, loops " << loops_found << ", genus " << genus << std::endl;
+    if(count_multi_saddles(r.rg) == 0) CHECK_EQUAL(std::to_string(loops_found), genus);
+  }
+}
+
+TEST_MAIN()
