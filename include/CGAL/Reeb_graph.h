@@ -9,6 +9,7 @@
 #include <CGAL/Reeb_graph_traits.h>
 #include <CGAL/Reeb_graph/Reeb_graph_types.h>
 #include <CGAL/Reeb_graph/Reeb_graph_builder.h>
+#include <CGAL/Reeb_graph/Reeb_graph_segmentation.h>
 #include <CGAL/Reeb_graph/internal/parameters.h>
 
 namespace CGAL {
@@ -36,6 +37,10 @@ its upper critical vertex. Ties in `f` are broken by vertex index (simulation of
   \cgalParamNBegin{vertex_arc_map} \cgalParamDescription{output: a writable vertex property map
     receiving, for every vertex that is not a node, the `patch` id of the arc it lies in, and
     `no_reeb_arc` for nodes; this package's parameter, put it first in a chain}
+    \cgalParamDefault{none} \cgalParamNEnd
+  \cgalParamNBegin{segmentation} \cgalParamDescription{output: a pointer to a
+    `Reeb_graph_segmentation` that receives the cut mesh, its patches and the critical loops;
+    this package's parameter, put it first in a chain}
     \cgalParamDefault{none} \cgalParamNEnd
 \cgalNamedParamsEnd
 
@@ -66,6 +71,11 @@ void compute_reeb_graph(const TriangleMesh& tm, VertexScalarMap f, ReebGraph& rg
   } else {
     (void)arc_map;
   }
+  auto segmentation = parameters::get_parameter(np, Reeb_graph_np::segmentation);
+  if constexpr(!parameters::is_default_parameter<NamedParameters, Reeb_graph_np::segmentation_t>::value)
+    segmentation->assign(builder, num_edges(rg));
+  else
+    (void)segmentation;
 }
 
 } // namespace CGAL

@@ -102,6 +102,11 @@ public:
     lap(times_.order);
     Reeb_graph_internal::classify_vertices(base_, order, classes_);
     lap(times_.classify);
+    saddles_by_value_.clear();
+    for(std::size_t v = 0; v < classes_.size(); ++v)
+      if(classes_[v].type == Critical_point_type::saddle) saddles_by_value_.push_back(v);
+    std::sort(saddles_by_value_.begin(), saddles_by_value_.end(),
+              [&order](std::size_t a, std::size_t b) { return order.less(a, b); });
     contours_.clear();
     for(std::size_t v : saddles_in_processing_order())
       Reeb_graph_internal::trace_saddle_contours(vertex_descriptor(v), base_, order, contours_);
@@ -119,6 +124,10 @@ public:
   /// `seed` (0: by vertex index, the default). The result does not depend on that order; this
   /// exists to check that it does not.
   void set_saddle_order_seed(unsigned seed) { saddle_order_seed_ = seed; }
+
+  /// The saddles of the last computation (input vertex indices), in increasing order of
+  /// function value.
+  const std::vector<std::size_t>& saddles_by_value() const { return saddles_by_value_; }
 
   /// The input vertex of index `i`.
   input_vertex_descriptor input_vertex(std::size_t i) const { return input_vertex_[i]; }
@@ -141,10 +150,39 @@ public:
     const auto h_face = is_border(h, cut_.mesh) ? opposite(next(h, cut_.mesh), cut_.mesh) : h;
     return arc_of_face(face(h_face, cut_.mesh));
   }
+  /// \cond SKIP_IN_MANUAL
+  // Intermediate results, for the segmentation and the hierarchy.
+  const Reeb_graph_internal::Assembly& assembly() const { return assembly_; }
+  const Reeb_graph_internal::Cut_mesh<Point_3>& cut() const { return cut_; }
+  std::size_t number_of_cut_patches() const { return assembly_.patch_ends.size(); }
+  std::size_t cut_patch_of_face(typename Cut_mesh::Face_index f) const { return patch_map()[f]; }
+  /// \endcond
+
   /// The time of each step of the last computation.
   const Reeb_graph_step_times& step_times() const { return times_; }
   /// Number of critical contours (loops and border arcs) traced by the last computation.
   std::size_t number_of_critical_contours() const { return contours_.size(); }
+  /// The points of critical contour `i` (a loop through its saddle, or an arc from its saddle
+  /// to the border) in order, starting at the saddle; a loop ends with the saddle again.
+  std::vector<Point_3> critical_contour_polyline(std::size_t i) const
+  {
+    const auto& c = contours_[i];
+    std::vector<Point_3> poly{cut_.mesh.point(vertex_descriptor(c.saddle))};
+    for(auto x : cut_.contour_vertices[i]) poly.push_back(cut_.mesh.point(x));
+    if(c.closed) poly.push_back(poly.front());
+    return poly;
+  }
+  /// The input vertex index of the saddle of critical contour `i`.
+  std::size_t critical_contour_saddle(std::size_t i) const { return contours_[i].saddle; }
+  /// Whether critical contour `i` is a loop (`false`: an arc ending on the border).
+  bool critical_contour_is_loop(std::size_t i) const { return contours_[i].closed; }
+
+  /// The crossings of critical contour `i` with the edges of the input, in order: the lower
+  /// and upper vertex (input indices) of each crossed edge, and the parameter `t` of the
+  /// crossing point `(1 - t) * lower + t * upper` (paper, section 4.1).
+  const std::vector<typename Reeb_graph_internal::Cut_mesh<Point_3>::Edge_crossing>&
+  critical_contour_crossings(std::size_t i) const { return cut_.contour_crossings[i]; }
+
   /// Total number of edges crossed by the critical contours of the last computation.
   std::size_t critical_contour_length() const
   {
@@ -209,9 +247,7 @@ private:
 
   std::vector<std::size_t> saddles_in_processing_order() const
   {
-    std::vector<std::size_t> saddles;
-    for(std::size_t v = 0; v < classes_.size(); ++v)
-      if(classes_[v].type == Critical_point_type::saddle) saddles.push_back(v);
+    std::vector<std::size_t> saddles = saddles_by_value_;
     if(saddle_order_seed_ != 0) std::shuffle(saddles.begin(), saddles.end(), std::mt19937(saddle_order_seed_));
     return saddles;
   }
@@ -228,6 +264,7 @@ private:
   Reeb_graph_internal::Assembly assembly_;
   Reeb_graph_step_times times_;
   unsigned saddle_order_seed_ = 0;
+  std::vector<std::size_t> saddles_by_value_;
 };
 
 } // namespace CGAL

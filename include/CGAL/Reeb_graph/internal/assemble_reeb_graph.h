@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <numeric>
 #include <sstream>
+#include <unordered_map>
 #include <vector>
 
 namespace CGAL {
@@ -28,10 +29,20 @@ struct Patch_ends
   std::vector<std::size_t> lower_loops, upper_loops;   // contour ids
 };
 
-// The result of the assembly besides the graph: the arc (final patch id) of every patch of
-// the cut mesh, and the node of every critical vertex that remained a node.
+// The patches of the cut mesh around one saddle.
+struct Saddle_patches
+{
+  std::size_t saddle;
+  std::vector<std::size_t> below, above;
+};
+
+// The result of the assembly besides the graph: the ends and loops of every patch of the
+// cut mesh, the patches around every saddle, the arc (final patch id) of every patch, and
+// the node of every critical vertex that remained a node.
 struct Assembly
 {
+  std::vector<Patch_ends> patch_ends;
+  std::vector<Saddle_patches> saddles;
   std::vector<std::size_t> arc_of_patch;
   std::vector<std::size_t> node_of_vertex;   // none for vertices that are not nodes
 };
@@ -51,7 +62,7 @@ public:
                        const std::vector<Critical_contour<Mesh> >& contours,
                        const std::vector<InputVertex>& input_vertex, const Traits& traits)
     : cut_(cut), order_(order), classes_(classes), contours_(contours),
-      input_vertex_(input_vertex), traits_(traits), ends_(patches), down_(order.size()), up_(order.size())
+      input_vertex_(input_vertex), traits_(traits), ends_(patches)
   {
     patch_ = cut.mesh.template property_map<typename Mesh::Face_index, std::size_t>("f:patch").first;
   }
@@ -62,7 +73,10 @@ public:
     find_ends();
     attach_loops();
     merge_through_regular_saddles();
-    return build_graph(rg);
+    Assembly out = build_graph(rg);
+    out.patch_ends = std::move(ends_);
+    out.saddles = std::move(saddles_);
+    return out;
   }
 
 private:
@@ -83,12 +97,13 @@ private:
     for(std::size_t v = 0; v < classes_.size(); ++v) {
       const Vertex_class& c = classes_[v];
       if(c.isolated || c.type == Critical_point_type::regular) continue;
+      const bool saddle = c.type == Critical_point_type::saddle;
+      if(saddle) { saddle_index_[v] = saddles_.size(); saddles_.push_back({v, {}, {}}); }
       for(halfedge_descriptor h : halfedges_around_target(halfedge(vertex_descriptor(v), m), m)) {
         if(is_border(h, m)) continue;
         const std::size_t p = patch_[face(h, m)];
         const bool below = is_below(v, h);
-        if(c.type == Critical_point_type::saddle)
-          add_unique(below ? down_[v] : up_[v], p);
+        if(saddle) add_unique(below ? saddles_.back().below : saddles_.back().above, p);
         set_end(below ? ends_[p].upper : ends_[p].lower, v, p, below ? "upper" : "lower");
       }
     }
@@ -137,10 +152,10 @@ private:
     group_.resize(ends_.size());
     std::iota(group_.begin(), group_.end(), std::size_t(0));
     contracted_.assign(classes_.size(), false);
-    for(std::size_t v = 0; v < classes_.size(); ++v)
-      if(down_[v].size() == 1 && up_[v].size() == 1 && down_[v][0] != up_[v][0]) {
-        contracted_[v] = true;
-        group_[find(up_[v][0])] = find(down_[v][0]);
+    for(const Saddle_patches& s : saddles_)
+      if(s.below.size() == 1 && s.above.size() == 1 && s.below[0] != s.above[0]) {
+        contracted_[s.saddle] = true;
+        group_[find(s.above[0])] = find(s.below[0]);
       }
   }
 
@@ -192,7 +207,7 @@ private:
     return out;
   }
 
-  std::size_t next_in_chain(std::size_t p) const { return up_[ends_[p].upper][0]; }
+  std::size_t next_in_chain(std::size_t p) const { return saddles_[saddle_index_.at(ends_[p].upper)].above[0]; }
 
   std::size_t last_of_chain(std::size_t p) const
   {
@@ -233,7 +248,8 @@ private:
   const Traits& traits_;
   typename Mesh::template Property_map<typename Mesh::Face_index, std::size_t> patch_;
   std::vector<Patch_ends> ends_;
-  std::vector<std::vector<std::size_t> > down_, up_;   // patches below / above each saddle
+  std::vector<Saddle_patches> saddles_;
+  std::unordered_map<std::size_t, std::size_t> saddle_index_;
   std::vector<std::size_t> group_;
   std::vector<bool> contracted_;
 };

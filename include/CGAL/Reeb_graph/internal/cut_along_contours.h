@@ -35,6 +35,9 @@ struct Cut_mesh
   std::vector<std::size_t> inserted_key;                 // key vertex of vertex input_vertices + i
   typename Mesh::template Property_map<typename Mesh::Edge_index, bool> is_contour;
   std::vector<std::vector<vertex_descriptor> > contour_vertices; // per contour, its crossing points
+  // Where each crossing point sits: on the input edge from `lower` to `upper`, at parameter t.
+  struct Edge_crossing { std::size_t lower, upper; double t; };
+  std::vector<std::vector<Edge_crossing> > contour_crossings;
   std::vector<halfedge_descriptor> first_chord;          // per contour, halfedge saddle -> first point
 
   std::size_t key(vertex_descriptor v) const
@@ -70,6 +73,7 @@ public:
     cut.inserted_key.clear();
     cut.is_contour = cut.mesh.template add_property_map<typename Mesh::Edge_index, bool>("e:contour", false).first;
     cut.contour_vertices.assign(contours.size(), {});
+    cut.contour_crossings.assign(contours.size(), {});
     cut.first_chord.assign(contours.size(), Mesh::null_halfedge());
     split_crossed_edges(contours, cut);
     split_crossed_faces(contours, cut);
@@ -85,6 +89,7 @@ private:
     std::vector<Crossing> crossings;
     for(std::uint32_t c = 0; c < contours.size(); ++c) {
       cut.contour_vertices[c].resize(contours[c].crossed.size());
+      cut.contour_crossings[c].resize(contours[c].crossed.size());
       for(std::uint32_t j = 0; j < contours[c].crossed.size(); ++j)
         crossings.push_back({std::uint32_t(edge(contours[c].crossed[j], input_)), c, j});
     }
@@ -104,9 +109,12 @@ private:
         const std::size_t s = saddle_of(contours, crossings[i].contour);
         const halfedge_descriptor hnew = Euler::split_edge(h, cut.mesh);   // h now starts at the new vertex
         const vertex_descriptor x = target(hnew, cut.mesh);
-        cut.mesh.point(x) = at_level(pa, FT(order_.value(a)), pb, FT(order_.value(b)), FT(order_.value(s)));
+        const FT fa(order_.value(a)), fb(order_.value(b)), fs(order_.value(s));
+        cut.mesh.point(x) = at_level(pa, fa, pb, fb, fs);
         cut.inserted_key.push_back(s);
         cut.contour_vertices[crossings[i].contour][crossings[i].position] = x;
+        cut.contour_crossings[crossings[i].contour][crossings[i].position] =
+            {a, b, fa == fb ? 0.5 : to_double((fs - fa) / (fb - fa))};
       }
     }
   }
