@@ -4,7 +4,8 @@
 //
 // Reads a triangle mesh (OFF, OBJ or PLY; without MESH, the bundled genus-2 surface), takes
 // a scalar function (default: height along a fixed generic direction), computes its Reeb
-// graph and prints a summary; --json writes the graph. Invalid input: one line on stderr,
+// graph and prints a summary; --json writes the graph, --out DIR every output (graph, embedding,
+// loops, segmentation, picture). Invalid input: one line on stderr,
 // exit status 2.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -13,11 +14,18 @@
 #include <CGAL/Reeb_graph/mesh_topology.h>
 #include <CGAL/Reeb_graph/IO/read_mesh.h>
 #include <CGAL/Reeb_graph/IO/write_json.h>
+#include <CGAL/Reeb_graph/IO/write_dot.h>
+#include <CGAL/Reeb_graph/IO/write_polylines.h>
+#include <CGAL/Reeb_graph/IO/write_segmentation_ply.h>
+#include <CGAL/Reeb_graph/IO/render_svg.h>
 
 #include "function_spec.h"
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -36,7 +44,10 @@ const char* const usage =
   "  --function SPEC   height:X,Y,Z | geodesic:V[,V...] | harmonic[:min=V,...;max=V,...][:weights=cot|mean_value|uniform]\n"
   "                    | eigen:K[:standard]   (default: height:0.3,0.5,0.81)\n"
   "  --scalars FILE    one value per line, one line per vertex in file order\n"
-  "  --json FILE|-     write the graph as JSON to FILE, or to standard output\n";
+  "  --json FILE|-     write the graph as JSON to FILE, or to standard output\n"
+  "  --out DIR         write into DIR (created if missing): graph.json, graph.dot, graph_embedding.obj,\n"
+  "                    critical_loops.obj, segmentation.ply, critical_points.ply, picture.svg\n"
+  "                    (and picture.png when rsvg-convert is installed)\n";
 
 struct Options
 {
@@ -44,6 +55,7 @@ struct Options
   bool bundled = true;
   std::string function = "height:0.3,0.5,0.81";
   std::string scalars, json;
+  std::string out;
 };
 
 Options parse(int argc, char** argv)
@@ -58,6 +70,7 @@ Options parse(int argc, char** argv)
     if(a == "--function") o.function = value();
     else if(a == "--scalars") o.scalars = value();
     else if(a == "--json") o.json = value();
+    else if(a == "--out") o.out = value();
     else if(a == "--help" || a == "-h") { std::cout << usage; std::exit(0); }
     else if(!a.empty() && a[0] == '-' && a != "-") throw CGAL::Reeb_graph_error("unknown option " + a);
     else { o.mesh = a; o.bundled = false; }
@@ -81,6 +94,74 @@ void write_json_file(const std::string& path, const CGAL::Reeb_graph<Mesh>& rg,
     std::remove(tmp.c_str());
     throw CGAL::Reeb_graph_error("cannot write " + path);
   }
+}
+
+// --out DIR: every file is written to a temporary name in DIR first and renamed only when all
+// are written, so that an error leaves no partial file (and no DIR if it was created here).
+void write_out_dir(const std::string& dir, const CGAL::Reeb_graph_builder<Mesh>& builder,
+                   const CGAL::Reeb_graph<Mesh>& rg, const CGAL::Mesh_topology& topology,
+                   const std::vector<std::size_t>& file_id, std::ostream& log)
+{
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const bool created = !fs::exists(dir, ec);
+  fs::create_directories(dir, ec);
+  if(!fs::is_directory(dir, ec)) throw CGAL::Reeb_graph_error("cannot create directory " + dir);
+  const CGAL::Reeb_graph_view view = CGAL::automatic_reeb_graph_view(builder.cut_mesh(), rg);
+  CGAL::Reeb_graph_dot_options dot;
+  dot.view = view;
+  dot.file_id = file_id;
+  CGAL::Reeb_graph_svg_options svg;
+  svg.views = {view, view.side()};
+  svg.titles = {"front", "side"};
+  CGAL::Reeb_graph_svg_statistics picture;
+  const std::vector<std::pair<std::string, std::function<void(std::ostream&)> > > outputs = {
+    {"graph.json", [&](std::ostream& os) { CGAL::write_reeb_graph_json(os, rg, topology, file_id); }},
+    {"graph.dot", [&](std::ostream& os) { CGAL::write_reeb_graph_dot(os, rg, dot); }},
+    {"graph_embedding.obj", [&](std::ostream& os) { CGAL::write_reeb_graph_embedding_obj(os, rg); }},
+    {"critical_loops.obj", [&](std::ostream& os) { CGAL::write_critical_loops_obj(os, builder); }},
+    {"segmentation.ply", [&](std::ostream& os) { CGAL::write_reeb_graph_segmentation_ply(os, builder); }},
+    {"critical_points.ply", [&](std::ostream& os) { CGAL::write_reeb_graph_critical_points_ply(os, rg); }},
+    {"picture.svg", [&](std::ostream& os) { picture = CGAL::render_reeb_graph_svg(os, builder, rg, svg); }}};
+  auto path = [&](const std::string& name) { return (fs::path(dir) / name).string(); };
+  auto tmp = [&](const std::string& name) { return (fs::path(dir) / ("." + name + ".tmp")).string(); };
+  std::size_t started = 0;
+  try {
+    for(const auto& [name, write] : outputs) {
+      ++started;
+      std::ofstream out(tmp(name), std::ios::binary);
+      if(out) write(out);
+      out.close();
+      if(!out) throw CGAL::Reeb_graph_error("cannot write " + path(name));
+    }
+    for(const auto& output : outputs) {
+      fs::rename(tmp(output.first), path(output.first), ec);
+      if(ec) throw CGAL::Reeb_graph_error("cannot write " + path(output.first) + ": " + ec.message());
+    }
+  } catch(...) {
+    for(std::size_t i = 0; i < started; ++i) fs::remove(tmp(outputs[i].first), ec);
+    if(created) fs::remove(dir, ec); // only if empty
+    throw;
+  }
+  std::string png = "no picture.png (rsvg-convert not found)";
+  if(std::system("command -v rsvg-convert >/dev/null 2>&1") == 0) {
+    auto quote = [](const std::string& s) {
+      std::string q = "'";
+      for(char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+      return q + "'";
+    };
+    const std::string command = "rsvg-convert -o " + quote(tmp("picture.png")) + " " + quote(path("picture.svg"));
+    if(std::system(command.c_str()) == 0 && (fs::rename(tmp("picture.png"), path("picture.png"), ec), !ec))
+      png = "picture.png";
+    else {
+      fs::remove(tmp("picture.png"), ec);
+      std::cerr << "reeb_graph: warning: rsvg-convert failed, no picture.png\n";
+      png = "no picture.png";
+    }
+  }
+  log << "wrote " << outputs.size() << " files into " << dir << "; picture " << picture.width << "x" << picture.height
+      << " px, mesh as " << (picture.raster ? "PNG images" : std::to_string(picture.drawn_faces) + " polygons")
+      << ", rendered in " << 1e3 * picture.seconds << " ms; " << png << "\n";
 }
 
 int run(const Options& o)
@@ -125,6 +206,7 @@ int run(const Options& o)
       << 1e3 * t.trace << ", cut " << 1e3 * t.cut << ", patches " << 1e3 * t.patches << ", assemble "
       << 1e3 * t.assemble << ", total " << 1e3 * t.total() << "\n";
   if(!o.json.empty()) write_json_file(o.json, rg, topology, file_id);
+  if(!o.out.empty()) write_out_dir(o.out, builder, rg, topology, file_id, log);
   return 0;
 }
 

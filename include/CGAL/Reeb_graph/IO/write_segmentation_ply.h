@@ -1,0 +1,198 @@
+// Copyright (c) 2026 The Reeb_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The segmentation of the mesh into the patches of the Reeb graph arcs as a coloured ASCII
+// PLY, the critical points as coloured PLY vertices, and the palette all writers share.
+
+#ifndef CGAL_REEB_GRAPH_IO_WRITE_SEGMENTATION_PLY_H
+#define CGAL_REEB_GRAPH_IO_WRITE_SEGMENTATION_PLY_H
+
+#include <CGAL/Reeb_graph/Reeb_graph_types.h>
+#include <CGAL/Reeb_graph/Reeb_graph_builder.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/number_utils.h>
+#include <CGAL/Iterator_range.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+
+/// \ingroup PkgReebGraphRef
+/// An 8-bit RGB colour.
+struct Reeb_graph_color
+{
+  unsigned char r = 0, g = 0, b = 0;
+  /// `"#rrggbb"`
+  std::string hex() const
+  {
+    char s[8];
+    std::snprintf(s, sizeof s, "#%02x%02x%02x", unsigned(r), unsigned(g), unsigned(b));
+    return s;
+  }
+  friend bool operator==(const Reeb_graph_color& a, const Reeb_graph_color& c)
+  { return a.r == c.r && a.g == c.g && a.b == c.b; }
+  friend bool operator!=(const Reeb_graph_color& a, const Reeb_graph_color& c) { return !(a == c); }
+};
+
+/*!
+\ingroup PkgReebGraphRef
+The colour of patch (arc) `i` in all the pictures of this package: hue `0.08 + i φ` (mod 1)
+with `φ` the golden ratio conjugate, so that consecutive ids get far-apart hues and no two of
+the first hundreds are close; saturation and value alternate over two levels each to separate
+the few hues that do come close. `no_reeb_arc` gets grey. Deterministic.
+*/
+inline Reeb_graph_color reeb_graph_patch_color(std::size_t i)
+{
+  if(i == no_reeb_arc) return {160, 160, 160};
+  const double golden = 0.6180339887498949;
+  double h = 0.08 + golden * double(i % 100003);
+  h = 6. * (h - std::floor(h));
+  const double s = (i % 2 == 0) ? 0.60 : 0.42, v = ((i / 2) % 2 == 0) ? 0.96 : 0.82;
+  const int k = int(h) % 6;
+  const double f = h - std::floor(h), p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
+  double rgb[3];
+  switch(k) {
+    case 0: rgb[0] = v; rgb[1] = t; rgb[2] = p; break;
+    case 1: rgb[0] = q; rgb[1] = v; rgb[2] = p; break;
+    case 2: rgb[0] = p; rgb[1] = v; rgb[2] = t; break;
+    case 3: rgb[0] = p; rgb[1] = q; rgb[2] = v; break;
+    case 4: rgb[0] = t; rgb[1] = p; rgb[2] = v; break;
+    default: rgb[0] = v; rgb[1] = p; rgb[2] = q; break;
+  }
+  auto byte = [](double x) { return (unsigned char)(std::lround(255. * (x < 0 ? 0 : x > 1 ? 1 : x))); };
+  return {byte(rgb[0]), byte(rgb[1]), byte(rgb[2])};
+}
+
+/// \ingroup PkgReebGraphRef
+/// The colour of a critical point in all the pictures of this package: minimum blue, saddle
+/// green, maximum red (regular grey).
+inline Reeb_graph_color reeb_graph_node_color(Critical_point_type t)
+{
+  switch(t) {
+    case Critical_point_type::minimum: return {32, 80, 230};
+    case Critical_point_type::saddle:  return {20, 165, 50};
+    case Critical_point_type::maximum: return {225, 30, 30};
+    default:                           return {128, 128, 128};
+  }
+}
+
+/*!
+\ingroup PkgReebGraphRef
+writes the mesh of the last computation of `builder`, cut along its critical loops
+(`builder.cut_mesh()`), as an ASCII PLY file: `element vertex` with `float x y z`, and
+`element face` with `list uchar int vertex_indices`, the colour of the face's arc
+(`uchar red green blue`, see `reeb_graph_patch_color()`) and that arc's `int patch` id
+(-1 for none). This is the per-face colour layout MeshLab and ParaView show directly.
+
+With `per_patch_vertices`, each patch gets its own copy of the vertices it uses, and the
+vertices carry the patch colour too (`uchar red green blue`): the patches are then separate
+pieces, and readers that only show vertex colours (Blender) show the segmentation as well.
+*/
+template <class TriangleMesh, class Traits>
+void write_reeb_graph_segmentation_ply(std::ostream& os, const Reeb_graph_builder<TriangleMesh, Traits>& builder,
+                                       bool per_patch_vertices = false)
+{
+  typedef typename Reeb_graph_builder<TriangleMesh, Traits>::Cut_mesh Mesh;
+  typedef typename Mesh::Vertex_index Vertex;
+  typedef typename Mesh::Face_index Face;
+  const Mesh& m = builder.cut_mesh();
+  const std::size_t none = std::size_t(-1);
+
+  // Output vertices: (mesh vertex, patch) pairs, patch = none when vertices are shared.
+  std::vector<std::size_t> shared_id(m.num_vertices(), none);
+  std::vector<std::pair<Vertex, std::size_t> > out_vertices;
+  std::vector<std::size_t> face_patch;
+  std::vector<std::array<std::size_t, 3> > out_faces;
+  if(!per_patch_vertices)
+    for(Vertex v : m.vertices()) { shared_id[std::size_t(v)] = out_vertices.size(); out_vertices.push_back({v, none}); }
+  std::vector<std::size_t> last_patch(m.num_vertices(), none), last_id(m.num_vertices(), none);
+  // With per-patch vertices, faces are visited patch by patch so that one (vertex, patch) pair
+  // needs a single slot per vertex.
+  std::vector<Face> order(m.faces().begin(), m.faces().end());
+  if(per_patch_vertices)
+    std::stable_sort(order.begin(), order.end(), [&](Face a, Face b) { return builder.arc_of_face(a) < builder.arc_of_face(b); });
+  for(Face f : order) {
+    const std::size_t p = builder.arc_of_face(f);
+    std::array<std::size_t, 3> tri{};
+    int k = 0;
+    for(Vertex v : vertices_around_face(m.halfedge(f), m)) {
+      if(k == 3) break;
+      std::size_t id;
+      if(!per_patch_vertices) id = shared_id[std::size_t(v)];
+      else {
+        if(last_patch[std::size_t(v)] != p) {
+          last_patch[std::size_t(v)] = p;
+          last_id[std::size_t(v)] = out_vertices.size();
+          out_vertices.push_back({v, p});
+        }
+        id = last_id[std::size_t(v)];
+      }
+      tri[k++] = id;
+    }
+    out_faces.push_back(tri);
+    face_patch.push_back(p);
+  }
+
+  const auto precision = os.precision(9);
+  os << "ply\nformat ascii 1.0\ncomment Reeb graph segmentation: the mesh cut along the critical loops, "
+        "one colour per arc (patch)\n"
+     << "element vertex " << out_vertices.size() << "\nproperty float x\nproperty float y\nproperty float z\n";
+  if(per_patch_vertices) os << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  os << "element face " << out_faces.size()
+     << "\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+        "property int patch\nend_header\n";
+  for(const auto& [v, p] : out_vertices) {
+    const auto& q = m.point(v);
+    os << float(to_double(q.x())) << ' ' << float(to_double(q.y())) << ' ' << float(to_double(q.z()));
+    if(per_patch_vertices) {
+      const Reeb_graph_color c = reeb_graph_patch_color(p);
+      os << ' ' << unsigned(c.r) << ' ' << unsigned(c.g) << ' ' << unsigned(c.b);
+    }
+    os << '\n';
+  }
+  for(std::size_t i = 0; i < out_faces.size(); ++i) {
+    const Reeb_graph_color c = reeb_graph_patch_color(face_patch[i]);
+    os << "3 " << out_faces[i][0] << ' ' << out_faces[i][1] << ' ' << out_faces[i][2] << ' ' << unsigned(c.r) << ' '
+       << unsigned(c.g) << ' ' << unsigned(c.b) << ' ' << (face_patch[i] == no_reeb_arc ? -1 : long(face_patch[i])) << '\n';
+  }
+  os.precision(precision);
+}
+
+/*!
+\ingroup PkgReebGraphRef
+writes the nodes of `rg` as the vertices of an ASCII PLY point cloud: `float x y z`, the
+colour of their type (`uchar red green blue`, see `reeb_graph_node_color()`: minimum blue,
+saddle green, maximum red), `uchar type` (0 minimum, 1 saddle, 2 maximum, 3 regular) and
+`double value`, in node order.
+*/
+template <class ReebGraph>
+void write_reeb_graph_critical_points_ply(std::ostream& os, const ReebGraph& rg)
+{
+  os << "ply\nformat ascii 1.0\ncomment Reeb graph nodes: minimum blue, saddle green, maximum red\n"
+     << "element vertex " << num_vertices(rg)
+     << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
+        "property uchar blue\nproperty uchar type\nproperty double value\nend_header\n";
+  const auto precision = os.precision(9);
+  for(auto v : make_range(vertices(rg))) {
+    const auto& n = rg[v];
+    const Reeb_graph_color c = reeb_graph_node_color(n.type);
+    os << float(to_double(n.point.x())) << ' ' << float(to_double(n.point.y())) << ' ' << float(to_double(n.point.z()))
+       << ' ' << unsigned(c.r) << ' ' << unsigned(c.g) << ' ' << unsigned(c.b) << ' ' << int(n.type) << ' ';
+    os.precision(17);
+    os << to_double(n.value) << '\n';
+    os.precision(9);
+  }
+  os.precision(precision);
+}
+
+} // namespace CGAL
+
+#endif // CGAL_REEB_GRAPH_IO_WRITE_SEGMENTATION_PLY_H
