@@ -134,6 +134,8 @@ void write_out_dir(const std::string& dir, const CGAL::Reeb_graph_builder<Mesh>&
       out.close();
       if(!out) throw CGAL::Reeb_graph_error("cannot write " + path(name));
     }
+    for(const auto& output : outputs) // renaming onto a directory would fail half-way
+      if(fs::is_directory(path(output.first), ec)) throw CGAL::Reeb_graph_error("cannot write " + path(output.first) + ": a directory");
     for(const auto& output : outputs) {
       fs::rename(tmp(output.first), path(output.first), ec);
       if(ec) throw CGAL::Reeb_graph_error("cannot write " + path(output.first) + ": " + ec.message());

@@ -610,9 +610,9 @@ inline Reeb_graph_svg_statistics render_svg(std::ostream& os, const Svg_scene& s
         ++stats.arcs;
       }
       // A light halo under the dark arcs keeps them readable on any patch colour.
-      os << "<g class=\"arcs-halo\" fill=\"none\" stroke=\"#ffffff\" stroke-opacity=\"0.75\" stroke-width=\"5\" "
+      os << "<g class=\"arcs-halo\" fill=\"none\" stroke=\"#ffffff\" stroke-opacity=\"0.75\" stroke-width=\"5.5\" "
             "stroke-linejoin=\"round\" stroke-linecap=\"round\">\n" << arcs << "</g>\n"
-         << "<g class=\"arcs\" fill=\"none\" stroke=\"#1a1a1a\" stroke-width=\"2.2\" stroke-linejoin=\"round\" "
+         << "<g class=\"arcs\" fill=\"none\" stroke=\"#1a1a1a\" stroke-width=\"2.4\" stroke-linejoin=\"round\" "
             "stroke-linecap=\"round\">\n" << arcs << "</g>\n";
       os << "<g class=\"nodes\" stroke=\"#000000\" stroke-width=\"1.2\">\n";
       for(const auto& [p, type] : scene.nodes) {
@@ -646,7 +646,7 @@ inline Reeb_graph_svg_statistics render_svg(std::ostream& os, const Svg_scene& s
        << "\">critical loop</text>\n";
     x += 130;
     os << "<line x1=\"" << x << "\" y1=\"" << y << "\" x2=\"" << x + 24 << "\" y2=\"" << y
-       << "\" stroke=\"#1a1a1a\" stroke-width=\"2.2\"/><text x=\"" << x + 30 << "\" y=\"" << y + 4.5
+       << "\" stroke=\"#1a1a1a\" stroke-width=\"2.4\"/><text x=\"" << x + 30 << "\" y=\"" << y + 4.5
        << "\">Reeb graph arc</text>\n";
     x = one_legend_row ? x + 150 : margin;
     os << "<text x=\"" << x << "\" y=\"" << (one_legend_row ? y : y + 20) + 4.5 << "\">" << scene.nodes.size() << " nodes, " << scene.arcs.size()
