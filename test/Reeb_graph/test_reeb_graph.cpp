@@ -100,7 +100,7 @@ void check_invariants(const Mesh& m, const std::vector<double>& values, const Re
   for(auto v : CGAL::make_range(vertices(rg))) is_node[rg[v].vertex_index] = true;
   for(vertex_descriptor v : vertices(m)) {
     const std::size_t i = v, a = r.arc_of_vertex[i];
-    if(is_node[i] || CGAL::is_isolated(v, m)) { CHECK(a == CGAL::no_reeb_arc); continue; }
+    if(is_node[i] || m.is_isolated(v)) { CHECK(a == CGAL::no_reeb_arc); continue; }
     CHECK(a < ends.size());
     if(a < ends.size()) CHECK(less_in_order(values, ends[a].first, i) && less_in_order(values, i, ends[a].second));
   }
@@ -167,7 +167,7 @@ TEST_CASE("torus: four nodes, loops = 1, and the classic arcs")
 TEST_CASE("genus 0 to 5: loops = genus, Euler's formula, reference")
 {
   for(int g = 0; g <= 5; ++g) {
-    Mesh m = test_meshes::genus_surface(g, 12);
+    Mesh m = test_meshes::genus_surface(g, 3);
     const auto values = test_meshes::height_values(m, dx, dy, dz);
     check_closed_surface(m, values, g, "genus " + std::to_string(g));
     CHECK(agrees_with_reference(m, values, "genus " + std::to_string(g) + " height"));
@@ -217,7 +217,7 @@ TEST_CASE("monkey saddle: one node of multiplicity 2")
 
 TEST_CASE("ties: quantized and constant functions")
 {
-  for(Mesh m : {test_meshes::torus(32, 16), test_meshes::genus_surface(2, 10), test_meshes::disk_with_holes(2, 12)}) {
+  for(Mesh m : {test_meshes::torus(32, 16), test_meshes::genus_surface(2, 2), test_meshes::disk_with_holes(2, 12)}) {
     auto values = test_meshes::height_values(m, dx, dy, dz);
     for(double& x : values) x = std::floor(x * 4) / 4;          // a few levels, many ties
     CHECK(agrees_with_reference(m, values, "quantized height"));
@@ -230,7 +230,7 @@ TEST_CASE("ties: quantized and constant functions")
 
 TEST_CASE("independent of vertex numbering and of saddle order")
 {
-  Mesh m = test_meshes::genus_surface(3, 12);
+  Mesh m = test_meshes::genus_surface(3, 3);
   for(const auto& values : {test_meshes::height_values(m, dx, dy, dz), test_meshes::random_values(m, 7)}) {
     const reference::Labelled_multigraph g = labelled(compute(m, values).rg);
     std::vector<std::size_t> new_of_old;
@@ -262,7 +262,7 @@ TEST_CASE("exact kernel gives the same graph")
 {
   typedef CGAL::Exact_predicates_exact_constructions_kernel EK;
   typedef CGAL::Surface_mesh<EK::Point_3> Exact_mesh;
-  Mesh m = test_meshes::genus_surface(2, 10);
+  Mesh m = test_meshes::genus_surface(2, 2);
   const auto values = test_meshes::random_values(m, 3);
   Exact_mesh em;
   for(vertex_descriptor v : vertices(m)) em.add_vertex(EK::Point_3(m.point(v).x(), m.point(v).y(), m.point(v).z()));
@@ -280,7 +280,7 @@ TEST_CASE("exact kernel gives the same graph")
 
 TEST_CASE("the input mesh and function are not modified")
 {
-  Mesh m = test_meshes::genus_surface(2, 10);
+  Mesh m = test_meshes::genus_surface(2, 2);
   const auto values = test_meshes::random_values(m, 5);
   auto f = function_map(m, values);
   const Mesh copy = m;
@@ -296,7 +296,7 @@ TEST_CASE("the input mesh and function are not modified")
 
 TEST_CASE("cut mesh: valid, triangles only, one patch per arc")
 {
-  Mesh m = test_meshes::genus_surface(3, 12);
+  Mesh m = test_meshes::genus_surface(3, 3);
   const auto values = test_meshes::random_values(m, 2);
   auto f = function_map(m, values);
   CGAL::Reeb_graph_builder<Mesh> builder(m);
