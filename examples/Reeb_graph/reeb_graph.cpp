@@ -1,6 +1,6 @@
 // reeb_graph: the command-line tool of the package.
 //
-//   reeb_graph [MESH] [--function SPEC] [--scalars FILE] [--json FILE|-]
+//   reeb_graph [MESH] [--function SPEC] [--scalars FILE] [--json FILE|-] [--out DIR] [--persistence EPS[%]]
 //
 // Reads a triangle mesh (OFF, OBJ or PLY; without MESH, the bundled genus-2 surface), takes
 // a scalar function (default: height along a fixed generic direction), computes its Reeb
@@ -18,10 +18,12 @@
 #include <CGAL/Reeb_graph/IO/write_polylines.h>
 #include <CGAL/Reeb_graph/IO/write_segmentation_ply.h>
 #include <CGAL/Reeb_graph/IO/render_svg.h>
+#include <CGAL/Reeb_graph/Reeb_graph_persistence.h>
 
 #include "function_spec.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -47,7 +49,10 @@ const char* const usage =
   "  --json FILE|-     write the graph as JSON to FILE, or to standard output\n"
   "  --out DIR         write into DIR (created if missing): graph.json, graph.dot, graph_embedding.obj,\n"
   "                    critical_loops.obj, segmentation.ply, critical_points.ply, picture.svg\n"
-  "                    (and picture.png when rsvg-convert is installed)\n";
+  "                    (and picture.png when rsvg-convert is installed)\n"
+  "  --persistence EPS simplify the graph: remove branches and loops of persistence < EPS, an absolute\n"
+  "                    value or EPS% of the value range (the graph files get the simplified graph; the\n"
+  "                    segmentation and picture of --out stay those of the full graph)\n";
 
 struct Options
 {
@@ -56,7 +61,21 @@ struct Options
   std::string function = "height:0.3,0.5,0.81";
   std::string scalars, json;
   std::string out;
+  std::string persistence;
 };
+
+// --persistence EPS or EPS%: the number, and whether it is a percentage of the value range.
+double parse_persistence(const std::string& spec, bool& percent)
+{
+  percent = !spec.empty() && spec.back() == '%';
+  const std::string number = percent ? spec.substr(0, spec.size() - 1) : spec;
+  std::size_t used = 0;
+  double value = -1;
+  try { value = std::stod(number, &used); } catch(const std::exception&) { used = 0; }
+  if(used == 0 || used != number.size() || !std::isfinite(value) || value < 0)
+    throw CGAL::Reeb_graph_error("--persistence needs a non-negative number, or a percentage such as 5%, not '" + spec + "'");
+  return value;
+}
 
 Options parse(int argc, char** argv)
 {
@@ -71,6 +90,7 @@ Options parse(int argc, char** argv)
     else if(a == "--scalars") o.scalars = value();
     else if(a == "--json") o.json = value();
     else if(a == "--out") o.out = value();
+    else if(a == "--persistence") { bool percent; o.persistence = value(); parse_persistence(o.persistence, percent); }
     else if(a == "--help" || a == "-h") { std::cout << usage; std::exit(0); }
     else if(!a.empty() && a[0] == '-' && a != "-") throw CGAL::Reeb_graph_error("unknown option " + a);
     else { o.mesh = a; o.bundled = false; }
@@ -166,6 +186,29 @@ void write_out_dir(const std::string& dir, const CGAL::Reeb_graph_builder<Mesh>&
       << ", rendered in " << 1e3 * picture.seconds << " ms; " << png << "\n";
 }
 
+// Simplifies rg by persistence and prints what was removed and what is left.
+void simplify_by_persistence(const std::string& spec, CGAL::Reeb_graph<Mesh>& rg, std::ostream& log)
+{
+  bool percent;
+  const double value = parse_persistence(spec, percent);
+  const double range = CGAL::value_range(rg);
+  const double eps = percent ? value / 100 * range : value;
+  const std::size_t loops_before = CGAL::number_of_loops(rg);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::size_t removed = CGAL::simplify_reeb_graph(rg, eps);
+  const double ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::map<CGAL::Critical_point_type, std::size_t> count;
+  for(auto v : CGAL::make_range(vertices(rg))) ++count[rg[v].type];
+  const std::size_t loops_removed = loops_before - CGAL::number_of_loops(rg);
+  log << "persistence simplification: eps " << eps << " (" << (range > 0 ? 100 * eps / range : 0.)
+      << "% of the value range " << range << "): removed " << removed << " features (" << removed - loops_removed
+      << " branches, " << loops_removed << " loops) in " << ms << " ms\n"
+      << "simplified graph: " << num_vertices(rg) << " nodes (" << count[CGAL::Critical_point_type::minimum]
+      << " minima, " << count[CGAL::Critical_point_type::maximum] << " maxima, "
+      << count[CGAL::Critical_point_type::saddle] << " saddles), " << num_edges(rg) << " arcs, "
+      << CGAL::number_of_loops(rg) << " loops\n";
+}
+
 int run(const Options& o)
 {
   std::ostream& log = (o.json == "-") ? std::cerr : std::cout;
@@ -207,6 +250,7 @@ int run(const Options& o)
       << "time (ms): order " << 1e3 * t.order << ", classify " << 1e3 * t.classify << ", trace "
       << 1e3 * t.trace << ", cut " << 1e3 * t.cut << ", patches " << 1e3 * t.patches << ", assemble "
       << 1e3 * t.assemble << ", total " << 1e3 * t.total() << "\n";
+  if(!o.persistence.empty()) simplify_by_persistence(o.persistence, rg, log);
   if(!o.json.empty()) write_json_file(o.json, rg, topology, file_id);
   if(!o.out.empty()) write_out_dir(o.out, builder, rg, topology, file_id, log);
   return 0;
