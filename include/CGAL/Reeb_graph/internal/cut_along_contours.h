@@ -58,8 +58,15 @@ class Contour_cutter
   typedef typename Mesh::Halfedge_index halfedge_descriptor;
   typedef typename Mesh::Face_index face_descriptor;
 
-  struct Crossing { std::uint32_t edge, contour, position; };
-  struct Chord { std::uint32_t face, contour; vertex_descriptor from, to; };
+  // Sort keys put the crossings of one edge (the chords of one face) together, in the
+  // order of the levels of their saddles.
+  struct Crossing { std::uint64_t key; std::uint32_t contour, position; };
+  struct Chord { std::uint64_t key; std::uint32_t contour, from, to; };   // from/to: point positions
+  // The two halfedges that end at an inserted vertex along its edge, and the face on the
+  // side of the first one.
+  struct Ends { halfedge_descriptor left, right; std::uint32_t left_face; };
+
+  static std::uint64_t key(std::size_t major, std::uint32_t rank) { return (std::uint64_t(major) << 32) | rank; }
 
 public:
   Contour_cutter(const Mesh& input, const Order& order, const Traits& traits)
@@ -75,47 +82,71 @@ public:
     cut.contour_vertices.assign(contours.size(), {});
     cut.contour_crossings.assign(contours.size(), {});
     cut.first_chord.assign(contours.size(), Mesh::null_halfedge());
+    rank_contours(contours);
+    // Each crossing adds a vertex and an edge, and (with the triangulation of the pieces) about
+    // two faces and two more edges: reserve once instead of growing the arrays step by step.
+    std::size_t crossings = 0;
+    for(const auto& c : contours) crossings += c.crossed.size();
+    cut.mesh.reserve(num_vertices(input_) + crossings, num_edges(input_) + 3 * crossings + contours.size(),
+                     num_faces(input_) + 2 * crossings + contours.size());
     split_crossed_edges(contours, cut);
     split_crossed_faces(contours, cut);
   }
 
 private:
-  std::size_t saddle_of(const std::vector<Critical_contour<Mesh> >& contours, std::uint32_t c) const
-  { return contours[c].saddle; }
+  // Rank of each contour's saddle in the vertex order (only the saddles are sorted).
+  void rank_contours(const std::vector<Critical_contour<Mesh> >& contours)
+  {
+    std::vector<std::uint32_t> by_level(contours.size());
+    for(std::uint32_t c = 0; c < by_level.size(); ++c) by_level[c] = c;
+    std::sort(by_level.begin(), by_level.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return order_.less(contours[a].saddle, contours[b].saddle);
+    });
+    rank_.assign(contours.size(), 0);
+    for(std::size_t i = 1; i < by_level.size(); ++i)
+      rank_[by_level[i]] = rank_[by_level[i - 1]] +
+          (contours[by_level[i]].saddle != contours[by_level[i - 1]].saddle ? 1 : 0);
+  }
 
   // Inserts, on every crossed edge, one vertex per contour, ordered upward along the edge.
   void split_crossed_edges(const std::vector<Critical_contour<Mesh> >& contours, Cut& cut)
   {
     std::vector<Crossing> crossings;
+    ends_.assign(contours.size(), {});
     for(std::uint32_t c = 0; c < contours.size(); ++c) {
-      cut.contour_vertices[c].resize(contours[c].crossed.size());
-      cut.contour_crossings[c].resize(contours[c].crossed.size());
-      for(std::uint32_t j = 0; j < contours[c].crossed.size(); ++j)
-        crossings.push_back({std::uint32_t(edge(contours[c].crossed[j], input_)), c, j});
+      const std::size_t n = contours[c].crossed.size();
+      cut.contour_vertices[c].resize(n);
+      cut.contour_crossings[c].resize(n);
+      ends_[c].resize(n);
+      for(std::uint32_t j = 0; j < n; ++j)
+        crossings.push_back({key(edge(contours[c].crossed[j], input_), rank_[c]), c, j});
     }
-    std::sort(crossings.begin(), crossings.end(), [&](const Crossing& a, const Crossing& b) {
-      if(a.edge != b.edge) return a.edge < b.edge;
-      return order_.less(saddle_of(contours, a.contour), saddle_of(contours, b.contour));
-    });
+    std::sort(crossings.begin(), crossings.end(), [](const Crossing& a, const Crossing& b) { return a.key < b.key; });
     typename Traits::Construct_point_at_level at_level = traits_.construct_point_at_level_object();
     for(std::size_t i = 0; i < crossings.size();) {
-      const auto e = typename Mesh::Edge_index(crossings[i].edge);
-      halfedge_descriptor h = halfedge(e, cut.mesh);
+      const std::uint64_t e_index = crossings[i].key >> 32;
+      halfedge_descriptor h = halfedge(typename Mesh::Edge_index(typename Mesh::size_type(e_index)), cut.mesh);
       if(!order_.less(source(h, cut.mesh), target(h, cut.mesh))) h = opposite(h, cut.mesh);
       const std::size_t a = source(h, cut.mesh), b = target(h, cut.mesh);
+      const std::uint32_t left_face = is_border(h, input_) ? std::uint32_t(-1) : std::uint32_t(face(h, input_));
       const Point_3& pa = input_.point(vertex_descriptor(a));
       const Point_3& pb = input_.point(vertex_descriptor(b));
-      for(; i < crossings.size() && crossings[i].edge == std::uint32_t(e); ++i) {
-        const std::size_t s = saddle_of(contours, crossings[i].contour);
+      const FT fa(order_.value(a)), fb(order_.value(b));
+      Ends* previous = nullptr;
+      for(; i < crossings.size() && (crossings[i].key >> 32) == e_index; ++i) {
+        const Crossing& x = crossings[i];
+        const FT fs(order_.value(contours[x.contour].saddle));
         const halfedge_descriptor hnew = Euler::split_edge(h, cut.mesh);   // h now starts at the new vertex
-        const vertex_descriptor x = target(hnew, cut.mesh);
-        const FT fa(order_.value(a)), fb(order_.value(b)), fs(order_.value(s));
-        cut.mesh.point(x) = at_level(pa, fa, pb, fb, fs);
-        cut.inserted_key.push_back(s);
-        cut.contour_vertices[crossings[i].contour][crossings[i].position] = x;
-        cut.contour_crossings[crossings[i].contour][crossings[i].position] =
-            {a, b, fa == fb ? 0.5 : to_double((fs - fa) / (fb - fa))};
+        const vertex_descriptor v = target(hnew, cut.mesh);
+        cut.mesh.point(v) = at_level(pa, fa, pb, fb, fs);
+        cut.inserted_key.push_back(contours[x.contour].saddle);
+        cut.contour_vertices[x.contour][x.position] = v;
+        cut.contour_crossings[x.contour][x.position] = {a, b, fa == fb ? 0.5 : to_double((fs - fa) / (fb - fa))};
+        if(previous) previous->right = opposite(hnew, cut.mesh);
+        previous = &ends_[x.contour][x.position];
+        *previous = {hnew, Mesh::null_halfedge(), left_face};
       }
+      previous->right = opposite(h, cut.mesh);
     }
   }
 
@@ -123,65 +154,66 @@ private:
   // triangulates what is left.
   void split_crossed_faces(const std::vector<Critical_contour<Mesh> >& contours, Cut& cut)
   {
+    const std::uint32_t at_saddle = std::uint32_t(-1);
     std::vector<Chord> chords;
     for(std::uint32_t c = 0; c < contours.size(); ++c) {
       const Critical_contour<Mesh>& k = contours[c];
-      const auto& pts = cut.contour_vertices[c];
-      const vertex_descriptor s(k.saddle);
-      for(std::size_t j = 0; j < pts.size(); ++j) {
-        const vertex_descriptor from = j == 0 ? s : pts[j - 1];
-        chords.push_back({std::uint32_t(face(k.crossed[j], input_)), c, from, pts[j]});
-      }
+      const std::uint32_t n = std::uint32_t(k.crossed.size());
+      for(std::uint32_t j = 0; j < n; ++j)
+        chords.push_back({key(face(k.crossed[j], input_), rank_[c]), c, j == 0 ? at_saddle : j - 1, j});
       if(k.closed)
-        chords.push_back({std::uint32_t(face(k.last_germ, input_)), c, pts.back(), s});
+        chords.push_back({key(face(k.last_germ, input_), rank_[c]), c, n - 1, at_saddle});
     }
     // Within a face, the chords of different saddles are disjoint and parallel: split them
-    // in the order of their levels so that each one lies in a single current sub-face.
-    std::sort(chords.begin(), chords.end(), [&](const Chord& a, const Chord& b) {
-      if(a.face != b.face) return a.face < b.face;
-      return order_.less(saddle_of(contours, a.contour), saddle_of(contours, b.contour));
-    });
+    // in the order of their levels; each end of a chord is then reached through one halfedge.
+    std::sort(chords.begin(), chords.end(), [](const Chord& a, const Chord& b) { return a.key < b.key; });
+    new_face_origin_.clear();
     std::vector<face_descriptor> pieces;
     for(std::size_t i = 0; i < chords.size();) {
-      pieces.assign(1, face_descriptor(chords[i].face));
-      for(const std::uint32_t f = chords[i].face; i < chords.size() && chords[i].face == f; ++i) {
-        const halfedge_descriptor h = insert_chord(chords[i].from, chords[i].to, pieces, cut);
-        if(chords[i].from == vertex_descriptor(contours[chords[i].contour].saddle))
-          cut.first_chord[chords[i].contour] = h;
+      const std::uint64_t f_index = chords[i].key >> 32;
+      const face_descriptor f{typename Mesh::size_type(f_index)};
+      pieces.assign(1, f);
+      for(; i < chords.size() && (chords[i].key >> 32) == f_index; ++i) {
+        const Chord& ch = chords[i];
+        const vertex_descriptor s(contours[ch.contour].saddle);
+        const halfedge_descriptor h_from = ch.from == at_saddle ? into_corner(s, f, cut) : into_point(ch.contour, ch.from, f);
+        const halfedge_descriptor h_to = ch.to == at_saddle ? into_corner(s, f, cut) : into_point(ch.contour, ch.to, f);
+        const halfedge_descriptor h = Euler::split_face(h_from, h_to, cut.mesh);
+        pieces.push_back(face(opposite(h, cut.mesh), cut.mesh));
+        new_face_origin_.push_back(std::uint32_t(f_index));
+        cut.is_contour[edge(h, cut.mesh)] = true;
+        if(ch.from == at_saddle) cut.first_chord[ch.contour] = h;
       }
-      for(face_descriptor p : pieces) triangulate_convex_piece(p, cut.mesh);
+      for(face_descriptor p : pieces) triangulate_convex_piece(p, std::uint32_t(f_index), cut.mesh);
     }
   }
 
-  // Splits the piece holding both ends of the chord; returns the chord halfedge from -> to.
-  halfedge_descriptor insert_chord(vertex_descriptor from, vertex_descriptor to,
-                                   std::vector<face_descriptor>& pieces, Cut& cut)
+  // The halfedge that ends at crossing point j of contour c inside (a piece of) face f.
+  halfedge_descriptor into_point(std::uint32_t c, std::uint32_t j, face_descriptor f) const
   {
-    Mesh& m = cut.mesh;
-    for(face_descriptor p : pieces) {
-      halfedge_descriptor h_from = Mesh::null_halfedge(), h_to = Mesh::null_halfedge();
-      for(halfedge_descriptor h : halfedges_around_face(halfedge(p, m), m)) {
-        if(target(h, m) == from) h_from = h;
-        if(target(h, m) == to) h_to = h;
-      }
-      if(h_from == Mesh::null_halfedge() || h_to == Mesh::null_halfedge()) continue;
-      halfedge_descriptor chord;
-      if(next(h_from, m) == h_to) chord = h_to;                       // already an edge
-      else if(next(h_to, m) == h_from) chord = opposite(h_from, m);
-      else {
-        chord = Euler::split_face(h_from, h_to, m);
-        pieces.push_back(face(opposite(chord, m), m));
-      }
-      cut.is_contour[edge(chord, m)] = true;
-      return chord;
+    const Ends& e = ends_[c][j];
+    return std::uint32_t(f) == e.left_face ? e.left : e.right;
+  }
+
+  // The halfedge that ends at the saddle corner s inside a piece of face f (the saddle has
+  // no chord in f yet, so there is exactly one).
+  halfedge_descriptor into_corner(vertex_descriptor s, face_descriptor f, const Cut& cut) const
+  {
+    const Mesh& m = cut.mesh;
+    const std::size_t input_faces = num_faces(input_);
+    for(halfedge_descriptor h : halfedges_around_target(halfedge(s, m), m)) {
+      if(is_border(h, m)) continue;
+      const std::size_t g = face(h, m);
+      if(g == std::size_t(f) || (g >= input_faces && new_face_origin_[g - input_faces] == std::uint32_t(f)))
+        return h;
     }
-    throw Reeb_graph_error("internal error: a contour segment does not fit in its face");
+    throw Reeb_graph_error("internal error: a critical contour misses its saddle");
   }
 
   // The pieces of a triangle cut by parallel chords are convex with at most five corners,
   // some of them on one line. Among the fans of the piece, take the one whose worst
   // triangle is the least flat, so that no zero-area triangle is created where avoidable.
-  static void triangulate_convex_piece(face_descriptor p, Mesh& m)
+  void triangulate_convex_piece(face_descriptor p, std::uint32_t origin, Mesh& m)
   {
     std::vector<halfedge_descriptor> cycle;
     for(halfedge_descriptor h : halfedges_around_face(halfedge(p, m), m)) cycle.push_back(h);
@@ -199,8 +231,10 @@ private:
     }
     // Each split cuts the triangle (apex, next, next-next) off; `h` keeps pointing to the apex.
     const halfedge_descriptor h = cycle[best];
-    for(std::size_t j = 3; j < k; ++j)
+    for(std::size_t j = 3; j < k; ++j) {
       Euler::split_face(h, next(next(h, m), m), m);
+      new_face_origin_.push_back(origin);
+    }
   }
 
   // Twice the area over the sum of squared edge lengths: 0 for a flat triangle.
@@ -218,6 +252,9 @@ private:
   const Mesh& input_;
   const Order& order_;
   const Traits& traits_;
+  std::vector<std::uint32_t> rank_;                  // per contour
+  std::vector<std::vector<Ends> > ends_;             // per contour crossing
+  std::vector<std::uint32_t> new_face_origin_;       // input face of each face made by a chord
 };
 
 } // namespace Reeb_graph_internal
