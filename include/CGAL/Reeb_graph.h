@@ -23,6 +23,7 @@ only through the saddles, the mesh (a private copy: `tm` and `f` are never modif
 along these critical loops, and each resulting patch becomes one arc between its lower and
 its upper critical vertex. Ties in `f` are broken by vertex index (simulation of simplicity).
 
+\tparam ConcurrencyTag `Sequential_tag` (default), `Parallel_tag` or `Parallel_if_available_tag`
 \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
 \tparam VertexScalarMap a `ReadablePropertyMap` from the vertices of `tm` to a number type
 \tparam ReebGraph `Reeb_graph<TriangleMesh>` (arcs point from lower to upper node)
@@ -47,7 +48,7 @@ its upper critical vertex. Ties in `f` are broken by vertex index (simulation of
 \throws Reeb_graph_error on invalid input: faces that are not triangles, non-manifold
         vertices, values of `f` that are not finite.
 */
-template <class TriangleMesh, class VertexScalarMap, class ReebGraph,
+template <class ConcurrencyTag = Sequential_tag, class TriangleMesh, class VertexScalarMap, class ReebGraph,
           class NamedParameters = parameters::Default_named_parameters>
 void compute_reeb_graph(const TriangleMesh& tm, VertexScalarMap f, ReebGraph& rg,
                         const NamedParameters& np = parameters::default_values())
@@ -61,7 +62,7 @@ void compute_reeb_graph(const TriangleMesh& tm, VertexScalarMap f, ReebGraph& rg
                                     Reeb_graph_traits<typename Kernel_traits<Point>::Kernel> >::type Fallback;
   typedef typename internal_np::Lookup_named_param_def<internal_np::geom_traits_t, NamedParameters, Fallback>::type Traits;
 
-  Reeb_graph_builder<TriangleMesh, Traits> builder(tm, np);
+  Reeb_graph_builder<TriangleMesh, Traits, ConcurrencyTag> builder(tm, np);
   builder(f, rg);
 
   auto arc_map = parameters::get_parameter(np, Reeb_graph_np::vertex_arc_map);

@@ -258,6 +258,43 @@ TEST_CASE("independent of vertex numbering and of saddle order")
   }
 }
 
+// Everything the graph holds, in order, as text with exact doubles: equal strings mean
+// bit-identical graphs.
+std::string dump(const Graph& rg)
+{
+  std::ostringstream os;
+  os.precision(17);
+  for(auto v : CGAL::make_range(vertices(rg))) {
+    const auto& n = rg[v];
+    os << n.vertex_index << ' ' << int(n.type) << ' ' << n.value << ' ' << n.point << ' ' << n.multiplicity << '\n';
+  }
+  for(auto e : CGAL::make_range(edges(rg))) {
+    os << source(e, rg) << ' ' << target(e, rg) << ' ' << rg[e].patch;
+    for(const auto& p : rg[e].embedding) os << ' ' << p;
+    os << '\n';
+  }
+  return os.str();
+}
+
+TEST_CASE("parallel classification and tracing give the sequential result, bit for bit")
+{
+  for(Mesh m : {test_meshes::genus_surface(3, 3), test_meshes::disk_with_holes(3, 12)}) {
+    for(const auto& values : {test_meshes::height_values(m, dx, dy, dz), test_meshes::random_values(m, 9)}) {
+      auto f = function_map(m, values);
+      Graph sequential;
+      CGAL::compute_reeb_graph(m, f, sequential);
+      const std::string expected = dump(sequential);
+      CGAL::Reeb_graph_builder<Mesh, CGAL::Default, CGAL::Parallel_if_available_tag> builder(m);
+      for(int run = 0; run < 8; ++run) {
+        Graph parallel;
+        builder(f, parallel);
+        CHECK(dump(parallel) == expected);
+      }
+      m.remove_property_map(f);
+    }
+  }
+}
+
 TEST_CASE("exact kernel gives the same graph")
 {
   typedef CGAL::Exact_predicates_exact_constructions_kernel EK;

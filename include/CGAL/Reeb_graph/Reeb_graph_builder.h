@@ -19,6 +19,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <iterator>
 #include <chrono>
 #include <random>
 #include <cstddef>
@@ -47,8 +48,10 @@ copy along them and assembles the graph. This is the tool for time-varying funct
 \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
 \tparam Traits a model of `ReebGraphTraits`; by default `Reeb_graph_traits` over the kernel
         of the mesh's points
+\tparam ConcurrencyTag `Sequential_tag`, or `Parallel_tag` / `Parallel_if_available_tag` to
+        classify the vertices and trace the contours with TBB (the result is the same)
 */
-template <class TriangleMesh, class Traits_ = Default>
+template <class TriangleMesh, class Traits_ = Default, class ConcurrencyTag = Sequential_tag>
 class Reeb_graph_builder
 {
 public:
@@ -100,16 +103,14 @@ public:
     };
     order.assign(input_vertex_, f);
     lap(times_.order);
-    Reeb_graph_internal::classify_vertices(base_, order, classes_);
+    Reeb_graph_internal::classify_vertices<ConcurrencyTag>(base_, order, classes_);
     lap(times_.classify);
     saddles_by_value_.clear();
     for(std::size_t v = 0; v < classes_.size(); ++v)
       if(classes_[v].type == Critical_point_type::saddle) saddles_by_value_.push_back(v);
     std::sort(saddles_by_value_.begin(), saddles_by_value_.end(),
               [&order](std::size_t a, std::size_t b) { return order.less(a, b); });
-    contours_.clear();
-    for(std::size_t v : saddles_in_processing_order())
-      Reeb_graph_internal::trace_saddle_contours(vertex_descriptor(v), base_, order, contours_);
+    trace_contours(order);
     lap(times_.trace);
     Reeb_graph_internal::Contour_cutter<Traits, Order>(base_, order, traits_)(contours_, cut_);
     lap(times_.cut);
@@ -243,6 +244,21 @@ private:
         throw Reeb_graph_error(os.str());
       }
     }
+  }
+
+  // Saddles are traced independently, each into its own list; the lists are concatenated in
+  // the processing order, so parallel tracing gives the sequential result.
+  template <class Order>
+  void trace_contours(const Order& order)
+  {
+    const std::vector<std::size_t> saddles = saddles_in_processing_order();
+    std::vector<std::vector<Reeb_graph_internal::Critical_contour<Cut_mesh> > > traced(saddles.size());
+    Reeb_graph_internal::for_each_index<ConcurrencyTag>(saddles.size(), [&](std::size_t i) {
+      Reeb_graph_internal::trace_saddle_contours(vertex_descriptor(typename Cut_mesh::size_type(saddles[i])),
+                                                 base_, order, traced[i]);
+    });
+    contours_.clear();
+    for(auto& t : traced) std::move(t.begin(), t.end(), std::back_inserter(contours_));
   }
 
   std::vector<std::size_t> saddles_in_processing_order() const

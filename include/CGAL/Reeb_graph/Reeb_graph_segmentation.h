@@ -75,8 +75,8 @@ public:
   std::vector<Critical_loop> loops;
 
   /// fills the segmentation from the last computation of `builder`.
-  template <class TriangleMesh, class Traits>
-  void assign(const Reeb_graph_builder<TriangleMesh, Traits>& builder, std::size_t number_of_arcs)
+  template <class TriangleMesh, class Traits, class ConcurrencyTag>
+  void assign(const Reeb_graph_builder<TriangleMesh, Traits, ConcurrencyTag>& builder, std::size_t number_of_arcs)
   {
     mesh = builder.cut_mesh();
     face_patch.assign(num_faces(mesh), 0);

@@ -679,11 +679,11 @@ default the style is vector up to `options.max_vector_faces` polygons, raster ab
 
 Writes nothing but to `os`; returns what it drew.
 */
-template <class TriangleMesh, class Traits, class ReebGraph>
-Reeb_graph_svg_statistics render_reeb_graph_svg(std::ostream& os, const Reeb_graph_builder<TriangleMesh, Traits>& builder,
+template <class TriangleMesh, class Traits, class ConcurrencyTag, class ReebGraph>
+Reeb_graph_svg_statistics render_reeb_graph_svg(std::ostream& os, const Reeb_graph_builder<TriangleMesh, Traits, ConcurrencyTag>& builder,
                                                  const ReebGraph& rg, const Reeb_graph_svg_options& options = {})
 {
-  typedef typename Reeb_graph_builder<TriangleMesh, Traits>::Cut_mesh Mesh;
+  typedef typename Reeb_graph_builder<TriangleMesh, Traits, ConcurrencyTag>::Cut_mesh Mesh;
   const Mesh& m = builder.cut_mesh();
   auto vec = [](const auto& p) { return Eigen::Vector3d(to_double(p.x()), to_double(p.y()), to_double(p.z())); };
   Reeb_graph_internal::Svg_scene scene;

@@ -108,10 +108,10 @@ polyline per contour `i < builder.number_of_critical_contours()`, in order, name
 `o contour_I_saddle_S` (`S` the input vertex index of its saddle), from
 `builder.critical_contour_polyline(i)`; loops are written closed.
 */
-template <class TriangleMesh, class Traits>
-void write_critical_loops_obj(std::ostream& os, const Reeb_graph_builder<TriangleMesh, Traits>& builder)
+template <class TriangleMesh, class Traits, class ConcurrencyTag>
+void write_critical_loops_obj(std::ostream& os, const Reeb_graph_builder<TriangleMesh, Traits, ConcurrencyTag>& builder)
 {
-  typedef typename Reeb_graph_builder<TriangleMesh, Traits>::Point_3 Point_3;
+  typedef typename Reeb_graph_builder<TriangleMesh, Traits, ConcurrencyTag>::Point_3 Point_3;
   std::vector<std::vector<Point_3> > polylines;
   std::vector<std::string> names;
   for(std::size_t i = 0; i < builder.number_of_critical_contours(); ++i) {

@@ -96,11 +96,11 @@ With `per_patch_vertices`, each patch gets its own copy of the vertices it uses,
 vertices carry the patch colour too (`uchar red green blue`): the patches are then separate
 pieces, and readers that only show vertex colours (Blender) show the segmentation as well.
 */
-template <class TriangleMesh, class Traits>
-void write_reeb_graph_segmentation_ply(std::ostream& os, const Reeb_graph_builder<TriangleMesh, Traits>& builder,
+template <class TriangleMesh, class Traits, class ConcurrencyTag>
+void write_reeb_graph_segmentation_ply(std::ostream& os, const Reeb_graph_builder<TriangleMesh, Traits, ConcurrencyTag>& builder,
                                        bool per_patch_vertices = false)
 {
-  typedef typename Reeb_graph_builder<TriangleMesh, Traits>::Cut_mesh Mesh;
+  typedef typename Reeb_graph_builder<TriangleMesh, Traits, ConcurrencyTag>::Cut_mesh Mesh;
   typedef typename Mesh::Vertex_index Vertex;
   typedef typename Mesh::Face_index Face;
   const Mesh& m = builder.cut_mesh();

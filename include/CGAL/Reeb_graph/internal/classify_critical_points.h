@@ -7,6 +7,7 @@
 #define CGAL_REEB_GRAPH_INTERNAL_CLASSIFY_CRITICAL_POINTS_H
 
 #include <CGAL/Reeb_graph/Reeb_graph_types.h>
+#include <CGAL/Reeb_graph/internal/parallel.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
@@ -71,13 +72,16 @@ Vertex_class classify_vertex(typename boost::graph_traits<Mesh>::vertex_descript
   return c;
 }
 
-// Classification of all vertices, indexed by vertex index.
-template <class Mesh, class Order>
+// Classification of all vertices, indexed by vertex index; each vertex depends on its star
+// only, so the parallel version gives the same result.
+template <class ConcurrencyTag, class Mesh, class Order>
 void classify_vertices(const Mesh& m, const Order& order, std::vector<Vertex_class>& classes)
 {
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
   classes.assign(num_vertices(m), Vertex_class());
-  for(auto v : vertices(m))
-    classes[std::size_t(v)] = classify_vertex(v, m, order);
+  for_each_index<ConcurrencyTag>(classes.size(), [&](std::size_t i) {
+    classes[i] = classify_vertex(vertex_descriptor(typename Mesh::size_type(i)), m, order);
+  });
 }
 
 } // namespace Reeb_graph_internal
