@@ -39,6 +39,7 @@ public:
   /// Every comparison of the algorithm goes through this one predicate.
   struct Less_in_vertex_order
   {
+    /// whether the vertex of value `fa` and index `ia` comes before the vertex of value `fb` and index `ib`
     template <class Value>
     bool operator()(const Value& fa, std::size_t ia, const Value& fb, std::size_t ib) const
     {
@@ -53,6 +54,7 @@ public:
   /// point has that value, the midpoint is returned, so the point stays inside the edge.
   struct Construct_point_at_level
   {
+    /// the point of `[p, q]` at `level`
     Point_3 operator()(const Point_3& p, const FT& fp, const Point_3& q, const FT& fq,
                        const FT& level) const
     {
@@ -67,6 +69,7 @@ public:
   /// Barycenter of a nonempty range of points.
   struct Construct_barycenter
   {
+    /// the barycenter of `points`, a range of `Point_3`
     template <class PointRange>
     Point_3 operator()(const PointRange& points) const
     {
@@ -78,9 +81,16 @@ public:
     }
   };
 
+  /// \name Access to Function Objects
+  /// @{
+
+  /// returns a `Less_in_vertex_order`
   Less_in_vertex_order less_in_vertex_order_object() const { return Less_in_vertex_order(); }
+  /// returns a `Construct_point_at_level`
   Construct_point_at_level construct_point_at_level_object() const { return Construct_point_at_level(); }
+  /// returns a `Construct_barycenter`
   Construct_barycenter construct_barycenter_object() const { return Construct_barycenter(); }
+  /// @}
 };
 
 } // namespace CGAL

@@ -32,7 +32,14 @@ namespace CGAL {
 /// Wall-clock seconds spent in each step of the last computation.
 struct Reeb_graph_step_times
 {
+  /// \name Steps
+  /// @{
+
+  /// seconds of one step of the data flow (see the user manual): order the vertices, classify
+  /// them, trace the critical contours, cut the mesh along them, label the patches, assemble the graph
   double order = 0, classify = 0, trace = 0, cut = 0, patches = 0, assemble = 0;
+  /// @}
+  /// the sum of the steps
   double total() const { return order + classify + trace + cut + patches + assemble; }
 };
 
@@ -55,11 +62,14 @@ template <class TriangleMesh, class Traits_ = Default, class ConcurrencyTag = Se
 class Reeb_graph_builder
 {
 public:
+  /// the traits class: `Traits_`, or `Default_reeb_graph_traits<TriangleMesh>::%type` for `Default`
   typedef typename Default::Get<Traits_, typename Default_reeb_graph_traits<TriangleMesh>::type>::type Traits;
+  /// the point type of the traits class
   typedef typename Traits::Point_3 Point_3;
   /// The mesh cut along the critical loops: a `Surface_mesh` whose first vertices and faces
   /// are those of the input, in the order of the input's vertex and face indices.
   typedef Surface_mesh<Point_3> Cut_mesh;
+  /// the vertex type of the input mesh
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor input_vertex_descriptor;
 
   /*!

@@ -23,10 +23,15 @@ namespace CGAL {
 /// A region of the mesh cut along the critical loops of the saddles processed so far.
 struct Reeb_graph_hierarchy_region
 {
+  /// the number of faces of the cut mesh in the region
   std::size_t faces = 0;
+  /// the number of its boundary components, mesh border included
   std::size_t boundary_components = 0;
+  /// the number of its boundary components that run along critical loops
   std::size_t critical_boundary_components = 0;
+  /// its genus (a region meets itself at a saddle through separate fans, as if the saddle were duplicated)
   long genus = 0;
+  /// its area
   double area = 0;
 };
 
@@ -35,8 +40,10 @@ struct Reeb_graph_hierarchy_region
 /// processed so far) or a region.
 struct Reeb_graph_hierarchy_node
 {
+  /// whether the node is a region (`true`) or a critical point
   bool is_region = false;
   std::size_t id = 0;   ///< input vertex index of a critical point, or region index
+  /// the type of a critical point; `regular` for a region
   Critical_point_type type = Critical_point_type::regular;
 };
 
@@ -54,7 +61,9 @@ struct Reeb_graph_hierarchy_step
 {
   std::size_t step = 0;          ///< 1 for the first processed saddle
   std::size_t saddle = 0;        ///< input vertex index of the saddle just processed
+  /// the regions of the mesh cut along the critical loops of the saddles processed so far
   std::vector<Reeb_graph_hierarchy_region> regions;
+  /// the adjacency graph A_k: its first `regions.size()` nodes are the regions, in order
   Reeb_graph_adjacency_graph adjacency;
 };
 

@@ -66,10 +66,15 @@ One persistence pair of a Reeb graph.
 template <class ReebGraph>
 struct Reeb_graph_persistence_pair
 {
+  /// the node type of the Reeb graph
   typedef typename boost::graph_traits<ReebGraph>::vertex_descriptor node_descriptor;
+  /// the node that creates the feature
   node_descriptor birth;
+  /// the node that destroys it
   node_descriptor death;
+  /// the kind of the pair
   Reeb_graph_pair_kind kind = Reeb_graph_pair_kind::essential;
+  /// the absolute difference of the values of the two nodes
   double persistence = 0;
 };
 

@@ -48,13 +48,19 @@ public:
   /// One patch: the faces of one arc.
   struct Patch
   {
+    /// the shape of the patch
     Reeb_graph_patch_type type = Reeb_graph_patch_type::sphere;
+    /// the number of faces of `mesh` in the patch
     std::size_t faces = 0;
     std::size_t boundary_components = 0;            ///< all, mesh border included
     std::size_t critical_boundary_components = 0;   ///< those along critical loops
     long genus = 0;                                 ///< 0 once every saddle is processed
+    /// the area of the patch
     double area = 0;
-    std::vector<std::size_t> lower_loops, upper_loops; ///< the critical loops at its two ends
+    /// @{
+    /// the critical loops at its two ends: indices in `loops`, at the lower and at the upper node of the arc
+    std::vector<std::size_t> lower_loops, upper_loops;
+    /// @}
   };
 
   /// One critical loop of a saddle (an arc to the border on surfaces with border).
@@ -63,15 +69,20 @@ public:
     std::size_t saddle = 0;           ///< input vertex index
     bool closed = true;               ///< false for an arc that ends on the border
     std::vector<Point_3> polyline;    ///< from the saddle (back to it when closed)
+    /// the barycenter of the points of the loop (the saddle counted once)
     Point_3 barycenter;
     /// the crossed input edges as (lower vertex, upper vertex, t): the point is (1-t) lower + t upper
     std::vector<std::tuple<std::size_t, std::size_t, double> > crossings;
+    /// @{
+    /// the patches below and above the loop
     std::size_t patch_below = 0, patch_above = 0;
+    /// @}
   };
 
   Mesh mesh;                          ///< the cut mesh
   std::vector<std::size_t> face_patch;///< patch of each face of `mesh`, by face index
   std::vector<Patch> patches;         ///< indexed by patch id (= arc `patch`)
+  /// the critical loops, in the order of the builder's critical contours
   std::vector<Critical_loop> loops;
 
   /// fills the segmentation from the last computation of `builder`.

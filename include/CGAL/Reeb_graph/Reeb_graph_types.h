@@ -43,6 +43,7 @@ inline const char* to_string(Critical_point_type t)
 class Reeb_graph_error : public std::runtime_error
 {
 public:
+  /// constructs the exception with the message `what`
   explicit Reeb_graph_error(const std::string& what) : std::runtime_error(what) {}
 };
 
@@ -52,8 +53,11 @@ public:
 template <class TriangleMesh>
 struct Default_reeb_graph_traits
 {
+  /// \cond SKIP_IN_MANUAL
   typedef typename boost::property_map<TriangleMesh, boost::vertex_point_t>::const_type Vpm;
   typedef typename boost::property_traits<Vpm>::value_type Point;
+  /// \endcond
+  /// the traits class: `Reeb_graph_traits<K>`, with `K` the kernel of the point type of the mesh
   typedef Reeb_graph_traits<typename Kernel_traits<Point>::Kernel> type;
 };
 
@@ -64,6 +68,7 @@ The bundle of a node of the Reeb graph: one critical vertex of the input mesh.
 template <class TriangleMesh, class Traits>
 struct Reeb_graph_node
 {
+  /// the vertex type of the input mesh
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
   /// the critical vertex of the input mesh
   vertex_descriptor vertex;

@@ -21,7 +21,10 @@ namespace CGAL {
 /// Topological counts of a mesh; isolated vertices are not counted.
 struct Mesh_topology
 {
+  /// @{
+  /// the numbers of vertices on a face, of edges and of faces
   std::size_t vertices = 0, edges = 0, faces = 0;
+  /// @}
   std::size_t components = 0;      ///< connected components of faces
   std::size_t boundary_loops = 0;  ///< cycles of border halfedges
   long euler_characteristic = 0;   ///< V - E + F over the non-isolated vertices

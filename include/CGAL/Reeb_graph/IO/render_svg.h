@@ -52,6 +52,7 @@ struct Reeb_graph_svg_options
   int height = 640;
   /// the largest width of the picture, in pixels: the views are scaled down to fit
   int max_width = 1400;
+  /// how the mesh is drawn
   Mesh_style mesh_style = Mesh_style::automatic;
   /// the largest number of polygons (summed over the views) drawn in `automatic` style
   std::size_t max_vector_faces = 30000;
@@ -71,13 +72,19 @@ struct Reeb_graph_svg_options
 /// What `render_reeb_graph_svg()` drew.
 struct Reeb_graph_svg_statistics
 {
-  int width = 0, height = 0;     ///< size of the picture in pixels
+  /// @{
+  /// size of the picture in pixels
+  int width = 0, height = 0;
+  /// @}
   std::size_t views = 0;         ///< number of views
   bool raster = false;           ///< whether the mesh was drawn as embedded PNG images
   std::size_t drawn_faces = 0;   ///< `polygon` elements written (vector style), summed over the views
   std::size_t visible_faces = 0; ///< faces that cover a sample of the z-buffer, summed over the views
   std::size_t loop_paths = 0;    ///< `path` elements written for the visible and hidden parts of the loops
-  std::size_t nodes = 0, arcs = 0; ///< `circle` and arc `polyline` elements written, summed over the views
+  /// @{
+  /// `circle` and arc `polyline` elements written, summed over the views
+  std::size_t nodes = 0, arcs = 0;
+  /// @}
   double seconds = 0;            ///< time spent
 };
 

@@ -35,10 +35,14 @@ viewer).
 */
 struct Reeb_graph_view
 {
+  /// a vector of 3 coordinates
   typedef std::array<double, 3> Vector;
+  /// the viewing direction (any length but 0)
   Vector direction{{0., 0., -1.}};
+  /// the up direction of the picture (not parallel to `direction`)
   Vector up{{0., 1., 0.}};
 
+  /// \cond SKIP_IN_MANUAL
   static double dot(const Vector& a, const Vector& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
   static Vector cross(const Vector& a, const Vector& b)
   { return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}}; }
@@ -47,6 +51,7 @@ struct Reeb_graph_view
     const double l = std::sqrt(dot(a, a));
     return l > 0 ? Vector{{a[0] / l, a[1] / l, a[2] / l}} : a;
   }
+  /// \endcond
   /// the unit viewing direction
   Vector unit_direction() const { return normalized(direction); }
   /// the unit up vector, made orthogonal to the direction

@@ -29,7 +29,10 @@ namespace CGAL {
 /// An 8-bit RGB colour.
 struct Reeb_graph_color
 {
+  /// @{
+  /// the red, green and blue components, in `[0, 255]`
   unsigned char r = 0, g = 0, b = 0;
+  /// @}
   /// `"#rrggbb"`
   std::string hex() const
   {
