@@ -22,6 +22,7 @@ namespace CGAL {
 enum class Reeb_graph_patch_type { sphere, disk, cone, cylinder, junction };
 
 /// \ingroup PkgReebGraphRef
+/// Name of a patch type: "sphere", "disk", "cone", "cylinder" or "junction".
 inline const char* to_string(Reeb_graph_patch_type t)
 {
   switch(t) {
