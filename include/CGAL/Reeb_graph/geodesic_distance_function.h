@@ -141,7 +141,7 @@ void compute_geodesic_distance_function(const TriangleMesh& tm, VertexValueMap f
 
   const std::size_t n = by_index.size();
   std::vector<std::size_t> component;
-  const std::size_t nc = RGI::vertex_components(tm, vim, by_index, component);
+  const std::size_t nc = RGI::vertex_components(RGI::vertex_adjacency(tm, vim, n), component);
   std::vector<char> has_source(nc, 0);
   std::size_t ns = 0;
   for(auto s : sources) {

@@ -122,14 +122,34 @@ void check_no_isolated_vertices(const TriangleMesh& tm, VertexIndexMap vim, cons
   }
 }
 
+// The vertex adjacency of `tm` by vertex index, in compressed rows: the neighbours of vertex i
+// are neighbour[offset[i]] .. neighbour[offset[i+1]-1], in the order of halfedges(tm). Built from
+// all halfedges, so it is also complete around non-manifold vertices.
+struct Vertex_adjacency
+{
+  std::vector<std::size_t> offset, neighbour;
+  std::size_t size() const { return offset.empty() ? 0 : offset.size() - 1; }
+};
+
+template <class TriangleMesh, class VertexIndexMap>
+Vertex_adjacency vertex_adjacency(const TriangleMesh& tm, VertexIndexMap vim, std::size_t n)
+{
+  Vertex_adjacency a;
+  a.offset.assign(n + 1, 0);
+  for(auto h : halfedges(tm)) ++a.offset[static_cast<std::size_t>(get(vim, target(h, tm))) + 1];
+  for(std::size_t i = 0; i < n; ++i) a.offset[i + 1] += a.offset[i];
+  a.neighbour.resize(a.offset[n]);
+  std::vector<std::size_t> fill(a.offset.begin(), a.offset.end() - 1);
+  for(auto h : halfedges(tm))
+    a.neighbour[fill[static_cast<std::size_t>(get(vim, target(h, tm)))]++] = static_cast<std::size_t>(get(vim, source(h, tm)));
+  return a;
+}
+
 // The connected components (through edges) of the vertices, by vertex index, numbered in
 // the order of their smallest vertex index. Returns the number of components.
-template <class TriangleMesh, class VertexIndexMap>
-std::size_t vertex_components(const TriangleMesh& tm, VertexIndexMap vim,
-                              const std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& by_index,
-                              std::vector<std::size_t>& component)
+inline std::size_t vertex_components(const Vertex_adjacency& adj, std::vector<std::size_t>& component)
 {
-  const std::size_t n = by_index.size();
+  const std::size_t n = adj.size();
   const std::size_t none = (std::numeric_limits<std::size_t>::max)();
   component.assign(n, none);
   std::size_t nc = 0;
@@ -141,10 +161,8 @@ std::size_t vertex_components(const TriangleMesh& tm, VertexIndexMap vim,
     while(!stack.empty()) {
       const std::size_t i = stack.back();
       stack.pop_back();
-      const auto h = halfedge(by_index[i], tm);
-      if(h == boost::graph_traits<TriangleMesh>::null_halfedge()) continue;
-      for(auto hh : halfedges_around_target(h, tm)) {
-        const std::size_t j = static_cast<std::size_t>(get(vim, source(hh, tm)));
+      for(std::size_t k = adj.offset[i]; k < adj.offset[i + 1]; ++k) {
+        const std::size_t j = adj.neighbour[k];
         if(component[j] == none) { component[j] = nc; stack.push_back(j); }
       }
     }
