@@ -12,3 +12,15 @@ foreach(t test_reeb_graph test_scalar_functions test_input_validation test_refer
     reeb_graph_test(${t})
   endif()
 endforeach()
+
+# Every program of examples/Reeb_graph (the examples and the reeb_graph tool) also runs as a
+# test, with its default arguments (a generated mesh or the bundled genus-2 surface).
+if(REEB_GRAPH_BUILD_EXAMPLES)
+  get_property(reeb_graph_examples DIRECTORY ${PROJECT_SOURCE_DIR}/examples/Reeb_graph PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(ex ${reeb_graph_examples})
+    get_target_property(type ${ex} TYPE)
+    if(type STREQUAL "EXECUTABLE")
+      add_test(NAME example_${ex} COMMAND ${ex})
+    endif()
+  endforeach()
+endif()
