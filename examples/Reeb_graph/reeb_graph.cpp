@@ -13,6 +13,8 @@
 #include <CGAL/Reeb_graph.h>
 #include <CGAL/Reeb_graph/mesh_topology.h>
 #include <CGAL/Reeb_graph/IO/read_mesh.h>
+#include <CGAL/Reeb_graph/Reeb_graph_tracking.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Reeb_graph/IO/write_json.h>
 #include <CGAL/Reeb_graph/IO/write_dot.h>
 #include <CGAL/Reeb_graph/IO/write_polylines.h>
@@ -37,6 +39,7 @@
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef Mesh::Vertex_index vertex_descriptor;
+typedef CGAL::Reeb_graph_builder<Mesh, CGAL::Default, CGAL::Parallel_if_available_tag> Builder;
 
 namespace {
 
@@ -50,6 +53,9 @@ const char* const usage =
   "  --out DIR         write into DIR (created if missing): graph.json, graph.dot, graph_embedding.obj,\n"
   "                    critical_loops.obj, segmentation.ply, critical_points.ply, picture.svg\n"
   "                    (and picture.png when rsvg-convert is installed)\n"
+  "  --frames FILE     a time-varying function: one line per vertex, one column per frame; prints one\n"
+  "                    graph per frame and the tracking of critical points between frames\n"
+  "                    (--json then writes {\"frames\": [graphs], \"tracking\": {...}})\n"
   "  --persistence EPS simplify the graph: remove branches and loops of persistence < EPS, an absolute\n"
   "                    value or EPS% of the value range (the graph files get the simplified graph; the\n"
   "                    segmentation and picture of --out stay those of the full graph)\n";
@@ -62,6 +68,7 @@ struct Options
   std::string scalars, json;
   std::string out;
   std::string persistence;
+  std::string frames;
 };
 
 // --persistence EPS or EPS%: the number, and whether it is a percentage of the value range.
@@ -90,6 +97,7 @@ Options parse(int argc, char** argv)
     else if(a == "--scalars") o.scalars = value();
     else if(a == "--json") o.json = value();
     else if(a == "--out") o.out = value();
+    else if(a == "--frames") o.frames = value();
     else if(a == "--persistence") { bool percent; o.persistence = value(); parse_persistence(o.persistence, percent); }
     else if(a == "--help" || a == "-h") { std::cout << usage; std::exit(0); }
     else if(!a.empty() && a[0] == '-' && a != "-") throw CGAL::Reeb_graph_error("unknown option " + a);
@@ -99,15 +107,13 @@ Options parse(int argc, char** argv)
 }
 
 // Writes through a temporary file renamed at the end: no partial file is left on failure.
-void write_json_file(const std::string& path, const CGAL::Reeb_graph<Mesh>& rg,
-                     const CGAL::Mesh_topology& topology, const std::vector<std::size_t>& file_id)
+void write_file(const std::string& path, const std::function<void(std::ostream&)>& write)
 {
-  if(path == "-") { CGAL::write_reeb_graph_json(std::cout, rg, topology, file_id); return; }
+  if(path == "-") { write(std::cout); return; }
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp);
-    if(!out) throw CGAL::Reeb_graph_error("cannot write " + path);
-    CGAL::write_reeb_graph_json(out, rg, topology, file_id);
+    if(out) write(out);
     if(!out) { std::remove(tmp.c_str()); throw CGAL::Reeb_graph_error("cannot write " + path); }
   }
   if(std::rename(tmp.c_str(), path.c_str()) != 0) {
@@ -118,7 +124,7 @@ void write_json_file(const std::string& path, const CGAL::Reeb_graph<Mesh>& rg,
 
 // --out DIR: every file is written to a temporary name in DIR first and renamed only when all
 // are written, so that an error leaves no partial file (and no DIR if it was created here).
-void write_out_dir(const std::string& dir, const CGAL::Reeb_graph_builder<Mesh>& builder,
+void write_out_dir(const std::string& dir, const Builder& builder,
                    const CGAL::Reeb_graph<Mesh>& rg, const CGAL::Mesh_topology& topology,
                    const std::vector<std::size_t>& file_id, std::ostream& log)
 {
@@ -209,6 +215,56 @@ void simplify_by_persistence(const std::string& spec, CGAL::Reeb_graph<Mesh>& rg
       << CGAL::number_of_loops(rg) << " loops\n";
 }
 
+// --frames FILE: one builder for all frames; consecutive graphs are matched by the tracker.
+int run_frames(const Options& o, Mesh& mesh, const CGAL::Mesh_input_report& report, Builder& builder,
+               const CGAL::Mesh_topology& topology, const std::vector<std::size_t>& file_id, std::ostream& log)
+{
+  const std::vector<std::vector<double> > frames = CGAL::read_scalar_columns(o.frames, report.file_vertices);
+  auto f = mesh.add_property_map<vertex_descriptor, double>("v:frame", 0.).first;
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  CGAL::Reeb_graph_tracker tracker(0.05 * diagonal);
+  std::vector<std::string> graphs;
+  log << "mesh: " << o.mesh << ": " << topology.vertices << " vertices, genus " << topology.genus << "; "
+      << frames.size() << " frames from " << o.frames << "\n";
+  for(std::size_t k = 0; k < frames.size(); ++k) {
+    for(vertex_descriptor v : vertices(mesh)) f[v] = frames[k][file_id[v]];
+    CGAL::Reeb_graph<Mesh> rg;
+    builder(f, rg);
+    std::vector<std::size_t> arc_of_vertex(num_vertices(mesh));
+    for(std::size_t i = 0; i < arc_of_vertex.size(); ++i) arc_of_vertex[i] = builder.arc_of_vertex(i);
+    tracker.add_frame(rg, arc_of_vertex);
+    std::map<CGAL::Critical_point_type, std::size_t> count;
+    for(auto v : CGAL::make_range(vertices(rg))) ++count[rg[v].type];
+    log << "frame " << k << ": " << count[CGAL::Critical_point_type::minimum] << " minima, "
+        << count[CGAL::Critical_point_type::maximum] << " maxima, " << count[CGAL::Critical_point_type::saddle]
+        << " saddles; " << num_vertices(rg) << " nodes, " << num_edges(rg) << " arcs, " << CGAL::number_of_loops(rg)
+        << " loops; " << 1e3 * builder.step_times().total() << " ms\n";
+    std::ostringstream os;
+    CGAL::write_reeb_graph_json(os, rg, topology, file_id);
+    graphs.push_back(os.str());
+  }
+  const auto& track = tracker.graph();
+  log << "tracking (same type within " << 0.05 * diagonal << "): " << num_edges(track) << " nodes followed, "
+      << tracker.number_of_births() << " births, " << tracker.number_of_deaths() << " deaths\n";
+  if(!o.json.empty())
+    write_file(o.json, [&](std::ostream& os) {
+      os << "{\"frames\": [\n";
+      for(std::size_t k = 0; k < graphs.size(); ++k) os << (k ? ",\n" : "") << graphs[k];
+      os << "],\n \"tracking\": {\"births\": " << tracker.number_of_births() << ", \"deaths\": "
+         << tracker.number_of_deaths() << ", \"matches\": [";
+      std::size_t i = 0;
+      for(auto e : CGAL::make_range(edges(track))) {
+        const auto &a = track[source(e, track)], &b = track[target(e, track)];
+        os << (i++ ? ", " : "") << "{\"frame\": " << a.frame << ", \"node\": " << a.node << ", \"next_node\": " << b.node
+           << ", \"distance\": " << track[e].distance << "}";
+      }
+      os << "]}}\n";
+    });
+  return 0;
+}
+
 int run(const Options& o)
 {
   std::ostream& log = (o.json == "-") ? std::cerr : std::cout;
@@ -231,7 +287,8 @@ int run(const Options& o)
 
   const CGAL::Mesh_topology topology = CGAL::compute_mesh_topology(mesh);
   CGAL::Reeb_graph<Mesh> rg;
-  CGAL::Reeb_graph_builder<Mesh> builder(mesh);
+  Builder builder(mesh);
+  if(!o.frames.empty()) return run_frames(o, mesh, report, builder, topology, file_id, log);
   builder(f, rg);
 
   std::map<CGAL::Critical_point_type, std::size_t> count;
@@ -251,7 +308,8 @@ int run(const Options& o)
       << 1e3 * t.trace << ", cut " << 1e3 * t.cut << ", patches " << 1e3 * t.patches << ", assemble "
       << 1e3 * t.assemble << ", total " << 1e3 * t.total() << "\n";
   if(!o.persistence.empty()) simplify_by_persistence(o.persistence, rg, log);
-  if(!o.json.empty()) write_json_file(o.json, rg, topology, file_id);
+  if(!o.json.empty())
+    write_file(o.json, [&](std::ostream& os) { CGAL::write_reeb_graph_json(os, rg, topology, file_id); });
   if(!o.out.empty()) write_out_dir(o.out, builder, rg, topology, file_id, log);
   return 0;
 }

@@ -7,7 +7,7 @@ function(reeb_graph_test name)
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
-foreach(t test_reeb_graph test_scalar_functions test_input_validation test_reference test_outputs test_persistence)
+foreach(t test_reeb_graph test_scalar_functions test_input_validation test_reference test_outputs test_persistence test_segmentation test_reliability)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
     reeb_graph_test(${t})
   endif()

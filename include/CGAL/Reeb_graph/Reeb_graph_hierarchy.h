@@ -124,7 +124,9 @@ vertex indices of all the saddles, each once; e.g. `saddles_by_value(builder)` o
 order), and calls `visitor.after_saddle(step)` after each one with the regions of the mesh cut
 along the critical loops of the saddles processed so far and the adjacency graph A_k. The
 mesh is cut once: the regions of step k are the patches of the full cut merged, with a
-union-find, across the contours of the saddles not yet processed.
+union-find, across the contours of the saddles not yet processed. On a closed surface the
+regions' topology is summed from the patches, O(patches + saddles) per step; with a border the
+boundary cycles are walked on the mesh, O(mesh size) per step.
 */
 template <class Builder, class Visitor>
 void compute_reeb_graph_hierarchy(const Builder& builder, const std::vector<std::size_t>& saddle_order,
@@ -164,9 +166,38 @@ void compute_reeb_graph_hierarchy(const Builder& builder, const std::vector<std:
     if(!saddle_index.count(ends.upper)) extrema.push_back({ends.upper, p, false});
   }
 
-  std::vector<std::size_t> region_of_patch(patches);
+  // What the regions are made of, measured once on the full cut: per patch its faces, area,
+  // Euler characteristic and, per saddle, the boundary cycles its contours leave on the
+  // patches. On a closed surface every boundary cycle runs along one saddle's contour, so the
+  // topology of a region at any step is a sum over its patches (plus 1 - #contours for each
+  // saddle not yet processed inside it: the Euler characteristic of gluing across it).
+  const auto& mesh = cut.mesh;
+  auto saddle_of_edge = [&](typename Builder::Cut_mesh::Edge_index e) {
+    const auto h = halfedge(e, mesh);
+    const auto v = std::size_t(target(h, mesh)) >= cut.input_vertices ? target(h, mesh) : source(h, mesh);
+    return cut.key(v);
+  };
+  std::vector<std::vector<std::size_t> > cycles_of_saddle(assembly.saddles.size());
+  bool closed = true;
+  const auto raw = Reeb_graph_internal::compute_region_topology(
+      mesh, patches, [&](typename Builder::Cut_mesh::Face_index f) { return builder.cut_patch_of_face(f); },
+      [&](typename Builder::Cut_mesh::Edge_index e) { return bool(cut.is_contour[e]); }, false,
+      [&](std::size_t patch, typename Builder::Cut_mesh::Halfedge_index h) {
+        if(!cut.is_contour[edge(h, mesh)]) { closed = false; return; }
+        cycles_of_saddle[saddle_index.at(saddle_of_edge(edge(h, mesh)))].push_back(patch);
+      });
+  for(auto h : halfedges(mesh)) if(is_border(h, mesh)) { closed = false; break; }
+  std::vector<long> contours_of_saddle(assembly.saddles.size(), 0);
+  for(std::size_t c = 0; c < builder.number_of_critical_contours(); ++c)
+    ++contours_of_saddle[saddle_index.at(builder.critical_contour_saddle(c))];
+
+  std::vector<bool> processed(assembly.saddles.size(), false);
+  std::vector<std::size_t> cycles_of_patch(patches, 0), region_of_patch(patches);
   for(std::size_t k = 0; k < order.size(); ++k) {
     for(std::size_t u = 0; u < unions[k]; ++u) uf.undo();
+    const std::size_t s = saddle_index.at(order[k]->saddle);
+    processed[s] = true;
+    for(std::size_t p : cycles_of_saddle[s]) ++cycles_of_patch[p];
     // Compact region ids, in the order of the patches.
     std::unordered_map<std::size_t, std::size_t> region_of_root;
     for(std::size_t p = 0; p < patches; ++p)
@@ -174,12 +205,40 @@ void compute_reeb_graph_hierarchy(const Builder& builder, const std::vector<std:
     Reeb_graph_hierarchy_step step;
     step.step = k + 1;
     step.saddle = order[k]->saddle;
-    const auto topology = Reeb_graph_internal::compute_region_topology(
-        cut.mesh, region_of_root.size(),
-        [&](typename Builder::Cut_mesh::Face_index f) { return region_of_patch[builder.cut_patch_of_face(f)]; },
-        [&](typename Builder::Cut_mesh::Edge_index e) { return bool(cut.is_contour[e]); });
-    for(const auto& t : topology)
-      step.regions.push_back({t.faces, t.boundary_cycles, t.cut_boundary_cycles, t.genus(), t.area});
+    step.regions.assign(region_of_root.size(), Reeb_graph_hierarchy_region());
+    if(closed) {
+      std::vector<long> euler(region_of_root.size(), 0);
+      for(std::size_t p = 0; p < patches; ++p) {
+        Reeb_graph_hierarchy_region& r = step.regions[region_of_patch[p]];
+        r.faces += raw[p].faces;
+        r.area += raw[p].area;
+        r.boundary_components += cycles_of_patch[p];
+        euler[region_of_patch[p]] += raw[p].euler_characteristic();
+      }
+      for(std::size_t j = 0; j < assembly.saddles.size(); ++j)
+        if(!processed[j]) {
+          const auto& sp = assembly.saddles[j];
+          euler[region_of_patch[sp.below.empty() ? sp.above[0] : sp.below[0]]] += 1 - contours_of_saddle[j];
+        }
+      for(std::size_t r = 0; r < euler.size(); ++r) {
+        Reeb_graph_hierarchy_region& region = step.regions[r];
+        region.critical_boundary_components = region.boundary_components;
+        region.genus = (2 - euler[r] - long(region.boundary_components)) / 2;
+      }
+    } else {
+      // With a border, cycles mix border and contour pieces: walk them on the mesh cut along
+      // the contours of the processed saddles only.
+      const auto topology = Reeb_graph_internal::compute_region_topology(
+          mesh, region_of_root.size(),
+          [&](typename Builder::Cut_mesh::Face_index f) { return region_of_patch[builder.cut_patch_of_face(f)]; },
+          [&](typename Builder::Cut_mesh::Edge_index e) {
+            return bool(cut.is_contour[e]) && processed[saddle_index.at(saddle_of_edge(e))];
+          }, true, [](std::size_t, auto) {});
+      for(std::size_t r = 0; r < topology.size(); ++r) {
+        const auto& t = topology[r];
+        step.regions[r] = {t.faces, t.boundary_cycles, t.cut_boundary_cycles, t.genus(), t.area};
+      }
+    }
     // A_k: regions first, then the critical points.
     Reeb_graph_adjacency_graph& A = step.adjacency;
     for(std::size_t r = 0; r < region_of_root.size(); ++r) A[add_vertex(A)] = {true, r, Critical_point_type::regular};

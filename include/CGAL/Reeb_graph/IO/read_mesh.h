@@ -1261,14 +1261,13 @@ Mesh_input_report read_mesh_for_reeb_graph(const std::string& path, CGAL::Surfac
 
 /*!
 \ingroup PkgReebGraphRef
-Reads a file of per-vertex scalars: one number per line; blank lines and lines whose first
-non-blank character is `#` are ignored. Throws `CGAL::Reeb_graph_error`, naming the file and
-the line, for a line that is not exactly one number, for NaN and for infinite values
-(including overflows such as `1e999`), and when the number of values is not
-`expected_count` (`"<path>: scalars file has 10 values, the mesh has 12 vertices"`).
-Numbers are read independently of the locale (`.` is the decimal point).
+Reads a time-varying function: one line per vertex (in file order), one column per frame,
+numbers separated by white space; blank lines and lines starting with `#` are ignored.
+Returns the columns (`result[frame][vertex]`). Every line must have the same number of
+columns (`expected_columns`, when not 0); errors (garbage, NaN, infinity, a wrong number of lines) name the line.
 */
-inline std::vector<double> read_scalars(const std::string& path, std::size_t expected_count)
+inline std::vector<std::vector<double> > read_scalar_columns(const std::string& path, std::size_t expected_count,
+                                                             std::size_t expected_columns = 0)
 {
   namespace I = Reeb_graph_io_internal;
   std::error_code ec;
@@ -1279,27 +1278,51 @@ inline std::vector<double> read_scalars(const std::string& path, std::size_t exp
   I::Line_reader lr(in);
   std::string line;
   std::vector<std::string_view> tok;
-  std::vector<double> values;
-  values.reserve((std::min)(expected_count, std::size_t(1) << 20));
+  std::vector<std::vector<double> > columns;
+  std::size_t rows = 0;
   while(lr.next(line)) {
     I::split_tokens(line, tok);
     if(tok.empty() || tok[0][0] == '#') continue;
-    if(tok.size() != 1)
-      I::fail(path, I::line_prefix(lr.number) + "expected one number, found " + I::quote_token(line));
-    double v = 0;
-    switch(I::parse_double(tok[0], v)) {
-      case I::Number::not_a_number: I::fail(path, I::line_prefix(lr.number) + I::quote_token(tok[0]) + " is not a number");
-      case I::Number::nan: I::fail(path, I::line_prefix(lr.number) + "NaN value " + I::quote_token(tok[0]));
-      case I::Number::inf: I::fail(path, I::line_prefix(lr.number) + "infinite value " + I::quote_token(tok[0]));
-      case I::Number::ok: break;
+    if(columns.empty()) {
+      columns.resize(expected_columns ? expected_columns : tok.size());
+      for(auto& c : columns) c.reserve((std::min)(expected_count, std::size_t(1) << 20));
     }
-    values.push_back(v);
+    if(tok.size() != columns.size())
+      I::fail(path, I::line_prefix(lr.number) + (columns.size() == 1 ? std::string("expected one number")
+                    : "expected " + std::to_string(columns.size()) + " numbers") + ", found " + I::quote_token(line));
+    for(std::size_t c = 0; c < tok.size(); ++c) {
+      double v = 0;
+      switch(I::parse_double(tok[c], v)) {
+        case I::Number::not_a_number: I::fail(path, I::line_prefix(lr.number) + I::quote_token(tok[c]) + " is not a number");
+        case I::Number::nan: I::fail(path, I::line_prefix(lr.number) + "NaN value " + I::quote_token(tok[c]));
+        case I::Number::inf: I::fail(path, I::line_prefix(lr.number) + "infinite value " + I::quote_token(tok[c]));
+        case I::Number::ok: break;
+      }
+      columns[c].push_back(v);
+    }
+    ++rows;
   }
   if(in.bad()) I::fail(path, "read error");
-  if(values.size() != expected_count)
-    I::fail(path, "scalars file has " + std::to_string(values.size()) + " values, the mesh has " +
+  if(rows != expected_count)
+    I::fail(path, "scalars file has " + std::to_string(rows) + " values, the mesh has " +
                   std::to_string(expected_count) + " vertices");
-  return values;
+  return columns;
+}
+
+/*!
+\ingroup PkgReebGraphRef
+Reads a file of per-vertex scalars: one number per line; blank lines and lines whose first
+non-blank character is `#` are ignored. Throws `CGAL::Reeb_graph_error`, naming the file and
+the line, for a line that is not exactly one number, for NaN and for infinite values
+(including overflows such as `1e999`), and when the number of values is not
+`expected_count` (`"<path>: scalars file has 10 values, the mesh has 12 vertices"`).
+Numbers are read independently of the locale (`.` is the decimal point).
+*/
+inline std::vector<double> read_scalars(const std::string& path, std::size_t expected_count)
+{
+  std::vector<std::vector<double> > columns = read_scalar_columns(path, expected_count, 1);
+  if(columns.empty()) columns.emplace_back();
+  return std::move(columns.front());
 }
 
 /*!

@@ -35,16 +35,20 @@ struct Region_topology
 };
 
 // `label(f)` gives the region of face f in [0, regions); `is_cut(e)` whether an edge lies on
-// a critical loop.
-template <class Mesh, class FaceLabel, class IsCut>
+// a critical loop. Regions are bounded by the mesh border and by the edges between faces of
+// different labels; with `cut_is_boundary`, also by the cut edges between faces of one label
+// (a region that meets itself along a critical loop, as in the hierarchy).
+// `on_cycle(region, h)` is called with one halfedge of each boundary cycle.
+template <class Mesh, class FaceLabel, class IsCut, class OnCycle>
 std::vector<Region_topology> compute_region_topology(const Mesh& m, std::size_t regions,
-                                                     const FaceLabel& label, const IsCut& is_cut)
+                                                     const FaceLabel& label, const IsCut& is_cut,
+                                                     bool cut_is_boundary, const OnCycle& on_cycle)
 {
   typedef typename boost::graph_traits<Mesh>::halfedge_descriptor halfedge_descriptor;
   std::vector<Region_topology> out(regions);
   auto region_boundary = [&](halfedge_descriptor h) {   // h's face is in a region it bounds
     const auto o = opposite(h, m);
-    return is_border(o, m) || label(face(o, m)) != label(face(h, m));
+    return is_border(o, m) || label(face(o, m)) != label(face(h, m)) || (cut_is_boundary && is_cut(edge(h, m)));
   };
   for(auto f : faces(m)) {
     Region_topology& r = out[label(f)];
@@ -60,9 +64,8 @@ std::vector<Region_topology> compute_region_topology(const Mesh& m, std::size_t 
     bool interior = true;
     std::size_t l = std::size_t(-1);
     for(auto h : halfedges_around_target(halfedge(v, m), m)) {
-      if(is_border(h, m)) { interior = false; break; }
-      if(l == std::size_t(-1)) l = label(face(h, m));
-      else if(label(face(h, m)) != l) { interior = false; break; }
+      if(is_border(h, m) || region_boundary(h)) { interior = false; break; }
+      l = label(face(h, m));
     }
     if(interior) ++out[l].interior_vertices;
   }
@@ -85,8 +88,16 @@ std::vector<Region_topology> compute_region_topology(const Mesh& m, std::size_t 
     } while(g != h);
     ++r.boundary_cycles;
     if(cut) ++r.cut_boundary_cycles;
+    on_cycle(label(face(h, m)), h);
   }
   return out;
+}
+
+template <class Mesh, class FaceLabel, class IsCut>
+std::vector<Region_topology> compute_region_topology(const Mesh& m, std::size_t regions,
+                                                     const FaceLabel& label, const IsCut& is_cut)
+{
+  return compute_region_topology(m, regions, label, is_cut, false, [](std::size_t, auto) {});
 }
 
 } // namespace Reeb_graph_internal
