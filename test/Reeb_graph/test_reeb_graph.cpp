@@ -145,6 +145,13 @@ void check_closed_surface(Mesh& m, const std::vector<double>& values, long genus
 
 const double dx = 0.3, dy = 0.5, dz = 0.81;
 
+// REEB_GRAPH_QUICK=1 (the sanitizer run) takes fewer random fields.
+unsigned random_fields(unsigned full)
+{
+  const char* quick = std::getenv("REEB_GRAPH_QUICK");
+  return quick && std::string(quick) == "1" ? (std::min)(full, 2u) : full;
+}
+
 } // namespace
 
 TEST_CASE("sphere: one minimum, one maximum, one arc")
@@ -171,7 +178,7 @@ TEST_CASE("genus 0 to 5: loops = genus, Euler's formula, reference")
     const auto values = test_meshes::height_values(m, dx, dy, dz);
     check_closed_surface(m, values, g, "genus " + std::to_string(g));
     CHECK(agrees_with_reference(m, values, "genus " + std::to_string(g) + " height"));
-    for(unsigned seed = 1; seed <= 3; ++seed) {
+    for(unsigned seed = 1; seed <= random_fields(3); ++seed) {
       const auto noise = test_meshes::random_values(m, seed);
       check_closed_surface(m, noise, g, "genus " + std::to_string(g) + " random");
       CHECK(agrees_with_reference(m, noise, "genus " + std::to_string(g) + " random " + std::to_string(seed)));
@@ -187,7 +194,7 @@ TEST_CASE("surfaces with border: disk, cylinder, disk with holes")
   for(auto& [name, m] : meshes) {
     for(const auto& dir : std::vector<std::array<double, 3> >{{dx, dy, dz}, {1, 0, 0}, {0, 0, 1}, {0.7, -0.2, 0.1}})
       CHECK(agrees_with_reference(m, test_meshes::height_values(m, dir[0], dir[1], dir[2]), name + " height"));
-    for(unsigned seed = 1; seed <= 5; ++seed)
+    for(unsigned seed = 1; seed <= random_fields(5); ++seed)
       CHECK(agrees_with_reference(m, test_meshes::random_values(m, seed), name + " random"));
   }
 }
@@ -373,7 +380,7 @@ TEST_CASE("shared meshes: reference agreement (height + 20 random fields) up to 
     if(!test_meshes::read_off(dir + "/" + file, m)) { std::cout << "  " << file << ": not readable as a Surface_mesh, skipped" << std::endl; continue; }
     ++meshes;
     std::vector<std::vector<double> > fields{test_meshes::height_values(m, dx, dy, dz)};
-    for(unsigned seed = 1; seed <= 20; ++seed) fields.push_back(test_meshes::random_values(m, seed));
+    for(unsigned seed = 1; seed <= random_fields(20); ++seed) fields.push_back(test_meshes::random_values(m, seed));
     for(std::size_t k = 0; k < fields.size(); ++k) {
       ++cases;
       const bool ok = agrees_with_reference(m, fields[k], file + (k == 0 ? " height" : " random " + std::to_string(k)));
