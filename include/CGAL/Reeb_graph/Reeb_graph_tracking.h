@@ -25,15 +25,27 @@ namespace CGAL {
 /// A node of the tracking graph: node `node` of the Reeb graph of frame `frame`.
 struct Reeb_graph_track_node
 {
+  /// @{
+  /// the frame, the node of its Reeb graph and the input vertex index of the critical point
   std::size_t frame = 0, node = 0, vertex_index = 0;
+  /// @}
+  /// the type of the critical point
   Critical_point_type type = Critical_point_type::regular;
+  /// the function value at the critical point
   double value = 0;
+  /// @{
+  /// the position of the critical point
   double x = 0, y = 0, z = 0;
+  /// @}
 };
 
 /// \ingroup PkgReebGraphRef
 /// An arc of the tracking graph joins a node of one frame to the node it becomes in the next.
-struct Reeb_graph_track_arc { double distance = 0; };
+struct Reeb_graph_track_arc
+{
+  /// the distance between the positions of the two nodes
+  double distance = 0;
+};
 
 /// \ingroup PkgReebGraphRef
 /// The tracking graph over all frames (arcs point from frame t to frame t+1).
@@ -43,7 +55,14 @@ typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS, R
 /// \ingroup PkgReebGraphRef
 /// Arcs of consecutive frames that share input vertices: arc `arc` of frame `frame` and arc
 /// `next_arc` of frame `frame + 1` share `shared_vertices` vertices.
-struct Reeb_graph_arc_overlap { std::size_t frame, arc, next_arc, shared_vertices; };
+struct Reeb_graph_arc_overlap
+{
+  /// @{
+  /// the frame, the arc (its `patch` id) in that frame, the arc of the next frame and the
+  /// number of input vertices they share
+  std::size_t frame, arc, next_arc, shared_vertices;
+  /// @}
+};
 
 /*!
 \ingroup PkgReebGraphRef
@@ -57,6 +76,7 @@ the `vertex_arc_map` of each frame (`no_reeb_arc` for nodes).
 class Reeb_graph_tracker
 {
 public:
+  /// creates a tracker that pairs nodes of consecutive frames at distance at most `max_distance`
   explicit Reeb_graph_tracker(double max_distance) : max_distance_(max_distance) {}
 
   /// adds the next frame: its graph and, by input vertex index, the patch id of each vertex.
