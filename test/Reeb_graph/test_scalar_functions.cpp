@@ -22,6 +22,7 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/subdivision_method_3.h>
 
+#include <CGAL/Reeb_graph.h>
 #include <CGAL/Reeb_graph/height_function.h>
 #include <CGAL/Reeb_graph/geodesic_distance_function.h>
 #include <CGAL/Reeb_graph/harmonic_function.h>
@@ -690,5 +691,26 @@ TEST_CASE("Laplacian eigenfunction: values, determinism, errors")
 #endif // REEB_GRAPH_HAS_SPECTRA
 
 } // namespace
+
+TEST_CASE("Reeb graphs of a harmonic field and of the first eigenfunction: loops = genus")
+{
+  for(const Named_mesh& nm : generated_closed_meshes()) {
+    Mesh copy = nm.mesh;
+    auto f = copy.add_property_map<Vertex, double>("v:f", 0.).first;
+    CGAL::compute_harmonic_function_between_far_vertices(copy, f);
+    CGAL::Reeb_graph<Mesh> rg;
+    CGAL::compute_reeb_graph(copy, f, rg);
+    // One minimum, one maximum and 2g simple saddles: 2g + 2 nodes, g loops.
+    CHECK_EQUAL(long(CGAL::number_of_loops(rg)), long(nm.genus));
+    CHECK_EQUAL(num_vertices(rg), std::size_t(2 * nm.genus + 2));
+  }
+  Mesh t = torus(64, 32, 1.0, 0.4);
+  auto f = t.add_property_map<Vertex, double>("v:f", 0.).first;
+  CGAL::compute_laplacian_eigenfunction(t, f, 1);
+  CGAL::Reeb_graph<Mesh> rg;
+  CGAL::compute_reeb_graph(t, f, rg);
+  std::cout << "  torus, first eigenfunction: " << num_vertices(rg) << " nodes, " << CGAL::number_of_loops(rg) << " loops" << std::endl;
+  CHECK_EQUAL(CGAL::number_of_loops(rg), 1u);
+}
 
 TEST_MAIN()
