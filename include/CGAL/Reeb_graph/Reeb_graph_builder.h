@@ -115,6 +115,7 @@ public:
     lap(times_.order);
     Reeb_graph_internal::classify_vertices<ConcurrencyTag>(base_, order, classes_);
     lap(times_.classify);
+    // Only the saddles are sorted (O(s log s)), for the hierarchy; the graph needs no order.
     saddles_by_value_.clear();
     for(std::size_t v = 0; v < classes_.size(); ++v)
       if(classes_[v].type == Critical_point_type::saddle) saddles_by_value_.push_back(v);
@@ -131,9 +132,9 @@ public:
     lap(times_.assemble);
   }
 
-  /// Makes the next computations process the saddles in a pseudo-random order drawn from
-  /// `seed` (0: by vertex index, the default). The result does not depend on that order; this
-  /// exists to check that it does not.
+  /// Makes the next computations trace the saddles in a pseudo-random order drawn from
+  /// `seed` (0: by function value, the default). The result does not depend on that order;
+  /// this exists to check that it does not.
   void set_saddle_order_seed(unsigned seed) { saddle_order_seed_ = seed; }
 
   /// The saddles of the last computation (input vertex indices), in increasing order of
