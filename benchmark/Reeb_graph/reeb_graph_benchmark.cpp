@@ -831,7 +831,10 @@ public:
             t.push_back(res.num("seconds")); tc.push_back(res.num("cpu")); mem.push_back(res.num("peak_kb"));
             if(r == 0) {
               c.vtk_nodes = std::size_t(res.num("nodes")); c.vtk_arcs = std::size_t(res.num("arcs"));
-              if(c.ours_status == "ok") c.agreement = compare(c, sig_nodes, sig_arcs, res.str("sig_nodes"), res.str("sig_arcs"));
+              if(c.ours_status == "ok") {
+                c.agreement = compare(c, sig_nodes, sig_arcs, res.str("sig_nodes"), res.str("sig_arcs"));
+                if(c.agreement != "same graph") write_difference(c, sig_nodes, sig_arcs, res.str("sig_nodes"), res.str("sig_arcs"));
+              }
             }
             ++c.vtk_runs;
             if(res.num("seconds") > opt_.vtk_repeat_limit || (res.num("seconds") > 2 && c.vtk_runs >= 3)) break;
@@ -873,6 +876,34 @@ private:
        << common.size() << " common nodes, " << (on.size() - common.size()) << " only ours, "
        << (vn.size() - common.size()) << " only VTK";
     return os.str();
+  }
+
+  // The nodes and arcs (input vertex ids) that only one of the two graphs has, for inspection.
+  void write_difference(const Summary& c, const std::string& our_nodes, const std::string& our_arcs,
+                        const std::string& vtk_nodes, const std::string& vtk_arcs) const
+  {
+    auto pairs = [](const std::vector<long long>& v) {
+      std::vector<std::pair<long long, long long> > p;
+      for(std::size_t i = 0; i + 1 < v.size(); i += 2) p.emplace_back(v[i], v[i + 1]);
+      return p;
+    };
+    const auto on = parse_ids(our_nodes), vn = parse_ids(vtk_nodes);
+    const auto oa = pairs(parse_ids(our_arcs)), va = pairs(parse_ids(vtk_arcs));
+    std::vector<long long> only_on, only_vn;
+    std::set_difference(on.begin(), on.end(), vn.begin(), vn.end(), std::back_inserter(only_on));
+    std::set_difference(vn.begin(), vn.end(), on.begin(), on.end(), std::back_inserter(only_vn));
+    std::vector<std::pair<long long, long long> > only_oa, only_va;
+    std::set_difference(oa.begin(), oa.end(), va.begin(), va.end(), std::back_inserter(only_oa));
+    std::set_difference(va.begin(), va.end(), oa.begin(), oa.end(), std::back_inserter(only_va));
+    std::string name = "vtk_difference_" + c.mesh + "_" + c.function + ".txt";
+    for(char& ch : name) if(ch == '/' || ch == '=' || ch == ' ') ch = '_';
+    std::ofstream out(fs::path(opt_.out_dir) / name);
+    out << "# " << c.mesh << ", f = " << c.function << ": nodes and arcs (input vertex ids, arcs as unordered pairs)"
+        << " that only one graph has\n";
+    out << "nodes only in ours:"; for(long long x : only_on) out << ' ' << x; out << '\n';
+    out << "nodes only in VTK:"; for(long long x : only_vn) out << ' ' << x; out << '\n';
+    out << "arcs only in ours (with multiplicity):"; for(auto& a : only_oa) out << " (" << a.first << ',' << a.second << ')'; out << '\n';
+    out << "arcs only in VTK (with multiplicity):"; for(auto& a : only_va) out << " (" << a.first << ',' << a.second << ')'; out << '\n';
   }
 
   Options opt_;
@@ -1195,15 +1226,15 @@ void write_svg(const std::vector<Summary>& rs, const Options& opt, const std::st
   };
   auto ours = [](const Summary& c) { return c.ours_status == "ok" ? c.ours.at("seconds") : std::nan(""); };
   auto vtk = [](const Summary& c) { return c.vtk_status == "ok" ? c.vtk : std::nan(""); };
-  add("torus", "smooth", "ours, smooth f (torus)", "#1f77b4", false, ours);
-  add("torus", "noisy", "ours, noisy f (torus)", "#1f77b4", true, ours);
-  add("loop", "smooth", "ours, smooth f (Loop series)", "#17becf", false, ours);
-  add("loop", "noisy", "ours, noisy f (Loop series)", "#17becf", true, ours);
   add("torus", "smooth", "connected_components (torus)", "#2ca02c", false, [](const Summary& c) { return c.cc; });
   add("torus", "smooth", "incremental, smooth f (torus)", "#9467bd", false, [](const Summary& c) { return c.incr_total; });
   add("torus", "noisy", "incremental, noisy f (torus)", "#9467bd", true, [](const Summary& c) { return c.incr_total; });
   add("torus", "smooth", "VTK, smooth f (torus) [△ stopped]", "#d62728", false, vtk, true);
   add("torus", "noisy", "VTK, noisy f (torus) [△ stopped]", "#d62728", true, vtk, true);
+  add("torus", "smooth", "ours, smooth f (torus)", "#1f77b4", false, ours);
+  add("torus", "noisy", "ours, noisy f (torus)", "#1f77b4", true, ours);
+  add("loop", "smooth", "ours, smooth f (Loop series)", "#17becf", false, ours);
+  add("loop", "noisy", "ours, noisy f (Loop series)", "#17becf", true, ours);
   {
     Series_plot s;
     s.label = "ours, smooth f (real meshes)"; s.color = "#ff7f0e"; s.markers_only = true;
