@@ -133,8 +133,9 @@ TEST_CASE("hierarchy: genus decreases to 0 and the last step is the Reeb graph, 
       builder(f, rg);
       const double graph_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::vector<std::size_t> order = CGAL::saddles_by_value(builder);
-      for(unsigned shuffle = 0; shuffle < 3; ++shuffle) {
-        if(shuffle) std::shuffle(order.begin(), order.end(), std::mt19937(shuffle));
+      for(unsigned shuffle = 0; shuffle < 4; ++shuffle) {
+        if(shuffle == 1) order = CGAL::saddles_by_persistence(builder, rg);
+        if(shuffle > 1) std::shuffle(order.begin(), order.end(), std::mt19937(shuffle));
         Recorder rec;
         const auto t1 = std::chrono::steady_clock::now();
         CGAL::compute_reeb_graph_hierarchy(builder, order, rec);

@@ -27,6 +27,10 @@
 #include <vector>
 
 namespace CGAL {
+namespace Reeb_graph_internal {
+template <class T> struct Is_surface_mesh : std::false_type {};
+template <class P> struct Is_surface_mesh<Surface_mesh<P> > : std::true_type {};
+} // namespace Reeb_graph_internal
 
 /// \ingroup PkgReebGraphRef
 /// Wall-clock seconds spent in each step of the last computation.
@@ -225,6 +229,10 @@ private:
     base_.clear();
     base_.reserve(n, num_edges(tm), num_faces(tm));
     for(const Point_3& p : points) base_.add_vertex(p);
+    if constexpr(Reeb_graph_internal::Is_surface_mesh<TriangleMesh>::value &&
+                 parameters::is_default_parameter<NamedParameters, internal_np::vertex_index_t>::value) {
+      if(!tm.has_garbage()) { copy_connectivity(tm); return; }
+    }
     std::size_t fi = 0;
     for(auto f : faces(tm)) {
       const auto h = halfedge(f, tm);
@@ -238,6 +246,28 @@ private:
       }
       ++fi;
     }
+  }
+
+  // A Surface_mesh without removed elements is copied halfedge by halfedge, indices kept:
+  // much cheaper than add_face(), which searches and relinks around every vertex.
+  template <class SM>
+  void copy_connectivity(const SM& tm)
+  {
+    for(std::size_t e = 0; e < num_edges(tm); ++e) base_.add_edge();
+    for(std::size_t f = 0; f < num_faces(tm); ++f) base_.add_face();
+    for(auto h : halfedges(tm)) {
+      const typename Cut_mesh::Halfedge_index g{typename Cut_mesh::size_type(h)};
+      base_.set_target(g, vertex_descriptor(std::size_t(target(h, tm))));
+      base_.set_next(g, typename Cut_mesh::Halfedge_index(std::size_t(next(h, tm))));
+      base_.set_face(g, is_border(h, tm) ? Cut_mesh::null_face() : typename Cut_mesh::Face_index(std::size_t(face(h, tm))));
+    }
+    for(auto v : vertices(tm))
+      base_.set_halfedge(vertex_descriptor(std::size_t(v)),
+                         halfedge(v, tm) == SM::null_halfedge() ? Cut_mesh::null_halfedge()
+                                                                : typename Cut_mesh::Halfedge_index(std::size_t(halfedge(v, tm))));
+    for(auto f : faces(tm))
+      base_.set_halfedge(typename Cut_mesh::Face_index(std::size_t(f)),
+                         typename Cut_mesh::Halfedge_index(std::size_t(halfedge(f, tm))));
   }
 
   // A vertex whose faces form several fans around it has no single link to classify.

@@ -8,6 +8,7 @@
 #define CGAL_REEB_GRAPH_REEB_GRAPH_HIERARCHY_H
 
 #include <CGAL/Reeb_graph/Reeb_graph_builder.h>
+#include <CGAL/Reeb_graph/Reeb_graph_persistence.h>
 #include <CGAL/Reeb_graph/internal/patch_topology.h>
 
 #include <boost/graph/adjacency_list.hpp>
@@ -85,6 +86,29 @@ template <class Builder>
 std::vector<std::size_t> saddles_by_value(const Builder& builder)
 { return builder.saddles_by_value(); }
 
+/// \ingroup PkgReebGraphRef
+/// The saddles of the last computation of `builder` by decreasing persistence (paper, section
+/// 4.2): a saddle takes the largest persistence of the pairs of `rg` it belongs to; saddles
+/// that are not nodes, or in no pair, come last. Ties are broken by function value.
+template <class Builder, class ReebGraph>
+std::vector<std::size_t> saddles_by_persistence(const Builder& builder, const ReebGraph& rg)
+{
+  std::unordered_map<std::size_t, double> persistence;
+  for(const auto& pair : compute_persistence_pairs(rg))
+    for(auto node : {pair.birth, pair.death})
+      if(rg[node].type == Critical_point_type::saddle) {
+        double& p = persistence[rg[node].vertex_index];
+        p = (std::max)(p, pair.persistence);
+      }
+  std::vector<std::size_t> order = builder.saddles_by_value();
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const auto pa = persistence.find(a), pb = persistence.find(b);
+    const double xa = pa == persistence.end() ? -1 : pa->second, xb = pb == persistence.end() ? -1 : pb->second;
+    return xa > xb;
+  });
+  return order;
+}
+
 namespace Reeb_graph_internal {
 
 // Union-find with undo: union by size, no path compression, so that the last unions can be
@@ -120,8 +144,8 @@ private:
 /*!
 \ingroup PkgReebGraphRef
 replays the last computation of `builder` one saddle at a time, in `saddle_order` (input
-vertex indices of all the saddles, each once; e.g. `saddles_by_value(builder)` or any user
-order), and calls `visitor.after_saddle(step)` after each one with the regions of the mesh cut
+vertex indices of all the saddles, each once; `saddles_by_value(builder)`,
+`saddles_by_persistence(builder, rg)` or any user order), and calls `visitor.after_saddle(step)` after each one with the regions of the mesh cut
 along the critical loops of the saddles processed so far and the adjacency graph A_k. The
 mesh is cut once: the regions of step k are the patches of the full cut merged, with a
 union-find, across the contours of the saddles not yet processed. On a closed surface the
