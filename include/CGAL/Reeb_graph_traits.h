@@ -61,7 +61,10 @@ public:
       typename Kernel::Construct_barycenter_3 barycenter;
       if(fp == fq)
         return barycenter(p, FT(1), q, FT(1));
-      const FT t = (level - fp) / (fq - fp);   // weight of q
+      FT t = (level - fp) / (fq - fp);   // weight of q
+      if(!(t == t)) t = (level / 2 - fp / 2) / (fq / 2 - fp / 2);   // the differences overflowed
+      if(!(t >= FT(0))) t = FT(0);                                   // also catches a NaN left
+      if(t > FT(1)) t = FT(1);
       return barycenter(p, FT(1) - t, q, t);
     }
   };
@@ -73,11 +76,14 @@ public:
     template <class PointRange>
     Point_3 operator()(const PointRange& points) const
     {
+      // A running mean: a sum of coordinates near the largest double would overflow.
       FT x(0), y(0), z(0);
       std::size_t n = 0;
-      for(const Point_3& p : points) { x += p.x(); y += p.y(); z += p.z(); ++n; }
-      const FT nn(static_cast<double>(n));
-      return Point_3(x / nn, y / nn, z / nn);
+      for(const Point_3& p : points) {
+        const FT k(static_cast<double>(++n));
+        x += (p.x() - x) / k; y += (p.y() - y) / k; z += (p.z() - z) / k;
+      }
+      return Point_3(x, y, z);
     }
   };
 

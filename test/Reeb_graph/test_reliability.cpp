@@ -280,10 +280,6 @@ bool all_finite(const Result& r)
 // is fixed, the check reports that the bug is gone, so that it is removed from this list and
 // the case becomes a plain regression test.
 const std::set<std::string> known_library_bugs = {
-  "non-manifold-fans",     // two open fans at a vertex: no error, a wrong graph
-  "overflowing-levels",    // values whose differences overflow: NaN contour points and embeddings
-  "overflowing-barycenter",// coordinates near DBL_MAX: infinite barycenters in the embeddings
-  "garbage-vertices",      // Surface_mesh with removed vertices: reads out of bounds (crash)
   "off-prefix-overflow",   // STOFF / CNOFF / ... files: CGAL's OFF reader reads out of bounds
 };
 

@@ -220,12 +220,20 @@ private:
     const std::size_t n = num_vertices(tm);
     input_vertex_.assign(n, input_vertex_descriptor());
     std::vector<Point_3> points(n);
+    std::vector<bool> hit(n, false);
+    std::size_t hits = 0;
     for(auto v : vertices(tm)) {
       const std::size_t i = get(vim, v);
-      if(i >= n) throw Reeb_graph_error("the vertex index map is not a bijection onto [0, num_vertices)");
+      if(i >= n || hit[i])
+        throw Reeb_graph_error("the vertex index map is not a bijection onto [0, num_vertices)");
+      hit[i] = true;
+      ++hits;
       input_vertex_[i] = v;
       points[i] = Point_3(get(vpm, v));
     }
+    if(hits != n)   // e.g. a Surface_mesh with removed vertices counts them in num_vertices()
+      throw Reeb_graph_error("the vertex index map is not a bijection onto [0, num_vertices) "
+                             "(removed elements? call collect_garbage())");
     base_.clear();
     base_.reserve(n, num_edges(tm), num_faces(tm));
     for(const Point_3& p : points) base_.add_vertex(p);
@@ -270,16 +278,18 @@ private:
                          typename Cut_mesh::Halfedge_index(std::size_t(halfedge(f, tm))));
   }
 
-  // A vertex whose faces form several fans around it has no single link to classify.
+  // A vertex whose faces form several fans around it has no single link to classify: the
+  // walk around it misses halfedges, or (open fans linked through the border) meets the
+  // border more than once.
   void check_manifold_vertices() const
   {
     std::vector<std::size_t> incoming(num_vertices(base_), 0);
     for(auto h : halfedges(base_)) ++incoming[std::size_t(target(h, base_))];
     for(auto v : vertices(base_)) {
       if(halfedge(v, base_) == Cut_mesh::null_halfedge()) continue;
-      std::size_t around = 0;
-      for(auto h : halfedges_around_target(halfedge(v, base_), base_)) { (void)h; ++around; }
-      if(around != incoming[std::size_t(v)]) {
+      std::size_t around = 0, borders = 0;
+      for(auto h : halfedges_around_target(halfedge(v, base_), base_)) { ++around; borders += is_border(h, base_); }
+      if(around != incoming[std::size_t(v)] || borders > 1) {
         std::ostringstream os;
         os << "vertex " << std::size_t(v) << " is not manifold (its faces form several fans)";
         throw Reeb_graph_error(os.str());

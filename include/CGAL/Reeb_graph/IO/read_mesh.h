@@ -318,7 +318,10 @@ inline Off_header scan_off(const std::string& path, Soup_shape& shape)
   Off_header h;
   const std::string keyword(tok[0]);
   std::size_t j = 0;
-  if(keyword.compare(0, 2, "ST") == 0) j += 2;
+  // CGAL 5.5's OFF reader mishandles texture coordinates (an uninitialized color index):
+  // refuse them rather than read out of bounds.
+  if(keyword.compare(0, 2, "ST") == 0)
+    fail(path, line_prefix(lr.number) + "OFF with texture coordinates (" + quote_token(keyword) + ") is not supported");
   if(j < keyword.size() && keyword[j] == 'C') ++j;
   if(j < keyword.size() && keyword[j] == 'N') ++j;
   if(j < keyword.size() && keyword[j] == '4') { h.homogeneous = true; ++j; }

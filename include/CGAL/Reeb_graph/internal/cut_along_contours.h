@@ -141,13 +141,22 @@ private:
         cut.mesh.point(v) = at_level(pa, fa, pb, fb, fs);
         cut.inserted_key.push_back(contours[x.contour].saddle);
         cut.contour_vertices[x.contour][x.position] = v;
-        cut.contour_crossings[x.contour][x.position] = {a, b, fa == fb ? 0.5 : to_double((fs - fa) / (fb - fa))};
+        cut.contour_crossings[x.contour][x.position] = {a, b, level_parameter(fa, fb, fs)};
         if(previous) previous->right = opposite(hnew, cut.mesh);
         previous = &ends_[x.contour][x.position];
         *previous = {hnew, Mesh::null_halfedge(), left_face};
       }
       previous->right = opposite(h, cut.mesh);
     }
+  }
+
+  // Where level fs sits between fa (0) and fb (1); robust to overflowing differences.
+  static double level_parameter(const FT& fa, const FT& fb, const FT& fs)
+  {
+    if(fa == fb) return 0.5;
+    double t = to_double((fs - fa) / (fb - fa));
+    if(!(t == t)) t = to_double((fs / 2 - fa / 2) / (fb / 2 - fa / 2));
+    return t >= 0 ? (t <= 1 ? t : 1.) : 0.;   // 0 for a NaN left too
   }
 
   // Collects the contour segments face by face, then splits each crossed face along them and
