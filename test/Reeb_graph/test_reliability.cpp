@@ -280,7 +280,7 @@ bool all_finite(const Result& r)
 // is fixed, the check reports that the bug is gone, so that it is removed from this list and
 // the case becomes a plain regression test.
 const std::set<std::string> known_library_bugs = {
-  "off-prefix-overflow",   // STOFF / CNOFF / ... files: CGAL's OFF reader reads out of bounds
+  "off-color-overflow",    // CNOFF / STCOFF with short vertex lines: CGAL's OFF reader reads out of bounds
 };
 
 // Whether this program runs under AddressSanitizer: without it, an out-of-bounds read may go
@@ -1223,15 +1223,19 @@ TEST_CASE("fuzz: regression cases found by the fuzzer")
      LIT("OOFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n@@\x00\x02\xff\x03\x04"), "", false},
     // found by the fuzzer (findings/crash-35f013f4e2118f04ab70849ded79cceb1d61b03a): CGAL 5.5's
     // File_scanner_OFF::scan_texture() reads the texture coordinates at an uninitialized
-    // index when the keyword has ST but no C (SEGV under ASan), even for well-formed files
+    // index when the keyword has ST but no C (SEGV under ASan), even for well-formed files;
+    // fixed: the scan refuses ST...OFF
     {"STOFF without texture coordinates (fuzzer finding)",
-     LIT("OSTOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 0 1\n"), "off-prefix-overflow", true},
-    {"STOFF with texture coordinates",
-     LIT("OSTOFF\n3 1 0\n0 0 0 0.5 0.5\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 2\n"), "off-prefix-overflow", true},
+     LIT("OSTOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 0 1\n"), "", false},
+    {"STOFF with texture coordinates", LIT("OSTOFF\n3 1 0\n0 0 0 0.5 0.5\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 2\n"), "", false},
+    {"STNOFF", LIT("OSTNOFF\n3 1 0\n0 0 0 0 0 1 0.5 0.5\n1 0 0 0 0 1 0.5 0.5\n0 1 0 0 0 1 0.5 0.5\n3 0 1 2\n"), "", false},
+    {"ST4OFF", LIT("OST4OFF\n3 1 0\n0 0 0 1 0.5 0.5 1\n1 0 0 1 0.5 0.5 1\n0 1 0 1 0.5 0.5 1\n3 0 1 2\n"), "", false},
     // scan_color() computes the color count as (values - coordinates - normals - texture) in
     // size_t and reads 3 colors: heap-buffer-overflow when a vertex line is short
     {"CNOFF with one value after the coordinates",
-     LIT("OCNOFF\n3 1 0\n0 0 0 1\n1 0 0 1\n0 1 0 1\n3 0 1 2\n"), "off-prefix-overflow", true},
+     LIT("OCNOFF\n3 1 0\n0 0 0 1\n1 0 0 1\n0 1 0 1\n3 0 1 2\n"), "off-color-overflow", true},
+    {"well-formed COFF and CNOFF are read", LIT("OCOFF\n3 1 0\n0 0 0 1 0 0\n1 0 0 0 1 0\n0 1 0 0 0 1\n3 0 1 2\n"), "", false},
+    {"well-formed CNOFF", LIT("OCNOFF\n3 1 0\n0 0 0 0 0 1 1 0 0\n1 0 0 0 0 1 1 0 0\n0 1 0 0 0 1 1 0 0\n3 0 1 2\n"), "", false},
     {"wheel with values DBL_MAX, DBL_MAX, -1e300, DBL_MAX, -1e300: NaN contour points",
      LIT("OOFF\n5 4 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n3 0 1 2\n3 0 2 3\n3 0 3 4\n3 0 4 1\n@@\x00\xf8\xf8\xfb\xf8\xfb"),
      "overflowing-levels", false},
