@@ -10,7 +10,8 @@
 // Environment: REEB_GRAPH_SHARED_MESHES (the shared mesh directory, see test_harness.h),
 // REEB_GRAPH_CLI (path of the reeb_graph tool; by default it is looked up in the build tree
 // next to this test), REEB_GRAPH_QUICK=1 (determinism on the shared meshes of at most 12k
-// vertices and with one smooth random field, for the sanitizer build).
+// vertices, with one smooth random field, white noise only up to 1k vertices: for the
+// sanitizer build).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -1166,7 +1167,7 @@ TEST_CASE("determinism: shared meshes up to 50k vertices, height and 2 smooth ra
   if(!shared_available()) return;
   const std::size_t limit = quick() ? 12000 : 50000;
   const unsigned random_fields = quick() ? 1 : 2;
-  const std::size_t white_noise_limit = 5000;   // white noise too, on the small meshes
+  const std::size_t white_noise_limit = quick() ? 1000 : 5000;   // white noise too, on the small meshes
   Determinism_stats st;
   for(const auto& [file, file_vertices] : shared_manifest()) {
     if(file_vertices > limit) continue;
@@ -1187,7 +1188,7 @@ TEST_CASE("determinism: shared meshes up to 50k vertices, height and 2 smooth ra
   }
   std::cout << "  " << st.meshes << " meshes, " << st.fields << " fields, " << st.runs << " repeated runs, "
             << st.renumbered << " renumbered, " << st.threaded << " threaded runs, " << st.ties << " fields with ties, "
-            << st.seconds << " s" << (quick() ? " (REEB_GRAPH_QUICK: meshes <= 12k vertices, 1 smooth random field)" : "") << std::endl;
+            << st.seconds << " s" << (quick() ? " (REEB_GRAPH_QUICK: meshes <= 12k vertices, 1 smooth random field, white noise <= 1k vertices)" : "") << std::endl;
 }
 
 // =============================================================================================
