@@ -1255,24 +1255,30 @@ TEST_CASE("fuzz: regression cases found by the fuzzer")
   }
 }
 
-TEST_CASE("fuzz: the seed corpus replays without finding")
+TEST_CASE("fuzz: the seed corpus and the saved findings replay without finding")
 {
 #ifdef REEB_GRAPH_SOURCE_DIR
-  const fs::path dir = fs::path(REEB_GRAPH_SOURCE_DIR) / "test" / "Reeb_graph" / "fuzz" / "corpus";
-  if(!fs::is_directory(dir)) { std::cout << "  skip: no seed corpus at " << dir << std::endl; return; }
-  std::vector<fs::path> files;
-  for(const auto& e : fs::directory_iterator(dir)) if(e.is_regular_file()) files.push_back(e.path());
-  std::sort(files.begin(), files.end());
+  const fs::path fuzz_dir = fs::path(REEB_GRAPH_SOURCE_DIR) / "test" / "Reeb_graph" / "fuzz";
+  if(!fs::is_directory(fuzz_dir / "corpus")) { std::cout << "  skip: no seed corpus in " << fuzz_dir << std::endl; return; }
   // seeds made to show a known library bug
-  const std::map<std::string, std::string> seed_bugs = {{"direct_bowtie.off", "non-manifold-fans"}};
-  for(const fs::path& p : files) {
-    const std::string failure = replay(read_bytes(p.string()));
-    const auto bug = seed_bugs.find(p.filename().string());
-    if(bug != seed_bugs.end()) EXPECT_FIXED(bug->second, failure.empty() ? "" : p.filename().string() + ": " + failure);
-    else CHECK_CTX(failure.empty(), p.filename().string() + ": " + failure);
+  const std::map<std::string, std::string> seed_bugs = {};
+  std::size_t seeds = 0, findings = 0;
+  for(const char* sub : {"corpus", "findings"}) {
+    std::vector<fs::path> files;
+    if(fs::is_directory(fuzz_dir / sub))
+      for(const auto& e : fs::directory_iterator(fuzz_dir / sub)) if(e.is_regular_file()) files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for(const fs::path& p : files) {
+      const std::string failure = replay(read_bytes(p.string()));
+      const std::string name = std::string(sub) + "/" + p.filename().string();
+      const auto bug = seed_bugs.find(p.filename().string());
+      if(bug != seed_bugs.end()) EXPECT_FIXED(bug->second, failure.empty() ? "" : name + ": " + failure);
+      else CHECK_CTX(failure.empty(), name + ": " + failure);
+    }
+    (std::string(sub) == "corpus" ? seeds : findings) = files.size();
   }
-  std::cout << "  " << files.size() << " seed inputs" << std::endl;
-  CHECK(files.size() >= 10);
+  std::cout << "  " << seeds << " seed inputs, " << findings << " saved findings" << std::endl;
+  CHECK(seeds >= 10);
 #else
   std::cout << "  skip: REEB_GRAPH_SOURCE_DIR is not defined" << std::endl;
 #endif
