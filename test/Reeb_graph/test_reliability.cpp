@@ -281,7 +281,6 @@ bool all_finite(const Result& r)
 // is fixed, the check reports that the bug is gone, so that it is removed from this list and
 // the case becomes a plain regression test.
 const std::set<std::string> known_library_bugs = {
-  "off-color-overflow",    // CNOFF / STCOFF with short vertex lines: CGAL's OFF reader reads out of bounds
 };
 
 // Whether this program runs under AddressSanitizer: without it, an out-of-bounds read may go
@@ -1217,6 +1216,63 @@ std::string replay(const std::string& input)
 
 } // namespace
 
+// CGAL 5.5's OFF reader overflows on colors it cannot read (off-color-overflow, see
+// doc/Reeb_graph/input_outcomes.md): the scan refuses those lines with their number, and
+// every well-formed color variant is still read. Each read runs in a child process, so that an
+// AddressSanitizer report (scripts/sanitize.sh) fails the case instead of the whole program.
+TEST_CASE("files: color OFF (COFF, CNOFF, CN4OFF, face colors) read or refused with the line")
+{
+  const std::string tri = "3 1 0\n";
+  const std::vector<std::pair<std::string, std::string> > good = {
+    {"COFF integer rgb", "COFF\n" + tri + "0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n3 0 1 2\n"},
+    {"COFF fractional rgba", "COFF\n" + tri + "0 0 0 1 0 0 0.5\n1 0 0 0 0.5 0 1\n0 1 0 0 0 1 1\n3 0 1 2\n"},
+    {"COFF color map index", "COFF\n" + tri + "0 0 0 7\n1 0 0 200\n0 1 0 0\n3 0 1 2\n"},
+    {"COFF without colors", "COFF\n" + tri + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
+    {"COFF colors after uncolored lines", "COFF\n" + tri + "0 0 0\n1 0 0 1 2 3\n0 1 0 4\n3 0 1 2\n"},
+    {"COFF face color", "COFF\n" + tri + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2 255 0 0 255\n"},
+    {"CNOFF", "CNOFF\n" + tri + "0 0 0 0 0 1 9\n1 0 0 0 0 1 9\n0 1 0 0 0 1 9\n3 0 1 2 0.5 0.5 0.5\n"},
+    {"CN4OFF", "CN4OFF\n" + tri + "0 0 0 1 0 0 1 1 5\n1 0 0 1 0 0 1 1 5\n0 1 0 1 0 0 1 1 5\n3 0 1 2\n"},
+  };
+  const std::vector<std::tuple<std::string, std::string, std::vector<std::string> > > bad = {
+    {"CNOFF short line (the original reproducer)", "CNOFF\n" + tri + "0 0 0 1\n1 0 0 1\n0 1 0 1\n3 0 1 2\n", {"line 3", "vertex 0", "normal"}},
+    {"C4OFF (CGAL refuses the keyword)", "C4OFF\n" + tri + "0 0 0 1 1 2 3\n1 0 0 1 1 2 3\n0 1 0 2 1 2 3\n3 0 1 2\n", {"line 1", "'C4OFF'", "not supported"}},
+    {"CN4OFF short line", "CN4OFF\n" + tri + "0 0 0 1 0 0\n1 0 0 1 0 0\n0 1 0 1 0 0\n3 0 1 2\n", {"line 3", "vertex 0"}},
+    {"NOFF short line", "NOFF\n" + tri + "0 0 0 0 0 1\n1 0 0 0 0\n0 1 0 0 0 1\n3 0 1 2\n", {"line 4", "vertex 1", "normal"}},
+    {"COFF 2 color values", "COFF\n" + tri + "0 0 0 1 2\n1 0 0 1 2\n0 1 0 1 2\n3 0 1 2\n", {"line 3", "vertex 0", "2 color values"}},
+    {"COFF 5 color values", "COFF\n" + tri + "0 0 0\n1 0 0\n0 1 0 1 2 3 4 5\n3 0 1 2\n", {"line 5", "vertex 2", "5 color values"}},
+    {"COFF uncolored after colored", "COFF\n" + tri + "0 0 0 1 2 3\n1 0 0\n0 1 0 1 2 3\n3 0 1 2\n", {"line 4", "vertex 1", "no color"}},
+    {"COFF negative color index", "COFF\n" + tri + "0 0 0 -1\n1 0 0 1\n0 1 0 1\n3 0 1 2\n", {"line 3", "'-1'", "out of range"}},
+    {"COFF huge color index", "COFF\n" + tri + "0 0 0 1e300\n1 0 0 1\n0 1 0 1\n3 0 1 2\n", {"line 3", "out of range"}},
+    {"COFF integer color 256", "COFF\n" + tri + "0 0 0 0 256 0\n1 0 0 1 1 1\n0 1 0 1 1 1\n3 0 1 2\n", {"line 3", "'256'", "[0, 255]"}},
+    {"COFF fractional color 1.5", "COFF\n" + tri + "0 0 0 0 1.5 0\n1 0 0 1 1 1\n0 1 0 1 1 1\n3 0 1 2\n", {"line 3", "'1.5'", "[0, 1]"}},
+    {"COFF color not a number", "COFF\n" + tri + "0 0 0 1 red 3\n1 0 0 1 1 1\n0 1 0 1 1 1\n3 0 1 2\n", {"line 3", "'red'", "not a finite number"}},
+    {"COFF NaN color", "COFF\n" + tri + "0 0 0 nan\n1 0 0 1\n0 1 0 1\n3 0 1 2\n", {"line 3", "'nan'"}},
+    {"COFF face with 2 color values", "COFF\n" + tri + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2 1 2\n", {"line 6", "face 0", "2 color values"}},
+    {"COFF uncolored face after colored", "COFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2 4\n3 0 2 3\n", {"line 8", "face 1", "no color"}},
+    {"COFF negative face color index", "COFF\n" + tri + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2 -3\n", {"line 6", "face 0", "'-3'"}},
+  };
+  for(const auto& [name, text] : good) {
+    const std::string path = write_file("color.off", text);
+    const std::string failure = isolated([&]() -> std::string {
+      Mesh m;
+      const std::string error = error_of([&] { CGAL::read_mesh_for_reeb_graph(path, m); });
+      if(!error.empty()) return "refused: " + error;
+      return m.number_of_vertices() == 3 && m.number_of_faces() == 1 ? "" : "wrong mesh";
+    });
+    CHECK_CTX(failure.empty(), name + ": " + failure);
+  }
+  for(const auto& [name, text, words] : bad) {
+    const std::string path = write_file("color.off", text);
+    const std::string error = isolated([&]() -> std::string {
+      Mesh m;
+      const std::string e = error_of([&] { CGAL::read_mesh_for_reeb_graph(path, m); });
+      return e.empty() ? "(accepted)" : e;
+    });
+    for(const std::string& w : words) CHECK_CTX(error.find(w) != std::string::npos, name + ": '" + error + "' lacks '" + w + "'");
+    CHECK_CTX(error.find("crashed") == std::string::npos && error.find("exited") == std::string::npos, name + ": " + error);
+  }
+}
+
 TEST_CASE("fuzz: regression cases found by the fuzzer")
 {
   const std::vector<Fuzz_case> cases = {
@@ -1234,7 +1290,7 @@ TEST_CASE("fuzz: regression cases found by the fuzzer")
     // scan_color() computes the color count as (values - coordinates - normals - texture) in
     // size_t and reads 3 colors: heap-buffer-overflow when a vertex line is short
     {"CNOFF with one value after the coordinates",
-     LIT("OCNOFF\n3 1 0\n0 0 0 1\n1 0 0 1\n0 1 0 1\n3 0 1 2\n"), "off-color-overflow", true},
+     LIT("OCNOFF\n3 1 0\n0 0 0 1\n1 0 0 1\n0 1 0 1\n3 0 1 2\n"), "", false},
     {"well-formed COFF and CNOFF are read", LIT("OCOFF\n3 1 0\n0 0 0 1 0 0\n1 0 0 0 1 0\n0 1 0 0 0 1\n3 0 1 2\n"), "", false},
     {"well-formed CNOFF", LIT("OCNOFF\n3 1 0\n0 0 0 0 0 1 1 0 0\n1 0 0 0 0 1 1 0 0\n0 1 0 0 0 1 1 0 0\n3 0 1 2\n"), "", false},
     {"wheel with values DBL_MAX, DBL_MAX, -1e300, DBL_MAX, -1e300: NaN contour points",

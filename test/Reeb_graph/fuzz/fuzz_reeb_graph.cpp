@@ -96,8 +96,7 @@ const std::string& temp_path(const std::string& format)
 
 // REEB_GRAPH_FUZZ_SKIP: a comma-separated list of known library bugs whose checks are left out,
 // so that a fuzzing run can look past them: "points" (non-finite points in the embeddings and
-// critical loops), "fans" (direct meshes with a non-manifold vertex), "offprefix" (OFF files
-// whose keyword has a C or ST prefix: CGAL 5.5's reader overflows on them).
+// critical loops), "fans" (direct meshes with a non-manifold vertex).
 bool skipping(const char* what)
 {
   static const std::string list = [] { const char* e = std::getenv("REEB_GRAPH_FUZZ_SKIP"); return e ? "," + std::string(e) + "," : std::string(); }();
@@ -419,21 +418,6 @@ void run(const uint8_t* data, std::size_t size)
       body_size = i;
       break;
     }
-  if(format == "off" && skipping("offprefix")) {
-    // the first word of the file, after blank and comment lines
-    std::size_t i = 0;
-    for(;;) {
-      while(i < body_size && std::isspace(body[i])) ++i;
-      if(i < body_size && body[i] == '#') { while(i < body_size && body[i] != '\n') ++i; continue; }
-      break;
-    }
-    std::size_t j = i;
-    while(j < body_size && !std::isspace(body[j])) ++j;
-    const std::string keyword(reinterpret_cast<const char*>(body) + i, j - i);
-    if(keyword.size() > 3 && keyword.compare(keyword.size() - 3, 3, "OFF") == 0 &&
-       (keyword.find('C') != std::string::npos || keyword.compare(0, 2, "ST") == 0))
-      return;
-  }
   const std::string& path = temp_path(format);
   write_file(path, body, body_size);
   if(direct) { run_direct(path, spec, spec_size); return; }

@@ -56,7 +56,11 @@ file of per-vertex scalars, and checking a mesh that a user passes directly.
    allocated from a count written in the file). The scan rejects, with the line number, every
    malformation it finds: missing or wrong header, counts that disagree with the content
    (truncated file, data after the declared elements), tokens that are not numbers, vertex
-   indices out of range, faces with fewer than 3 vertices, NaN or infinite coordinates.
+   indices out of range, faces with fewer than 3 vertices, NaN or infinite coordinates,
+   OFF texture coordinates (`ST...OFF`), and in color OFF files (`COFF`, `CNOFF`, ...) lines
+   whose colors CGAL cannot read safely: a count other than 0, 1, 3 or 4 values after the
+   coordinates and normals (or the indices of a face), a line without a color after a colored
+   one, a negative color map index, values out of [0, 255] (integers) or [0, 1] (fractions).
    The scan exists because the CGAL 5.5 readers trust the file: the OFF reader resizes its
    containers to the counts of the header and of each face line, the PLY reader to the count
    of each list (a list count of 4e9 takes minutes and gigabytes before failing), the PLY
@@ -300,8 +304,46 @@ struct Off_header
   bool binary = false;
   bool homogeneous = false;
   bool has_prefix = false;   // ST, C, N or 4 before OFF
+  bool colors = false, normals = false;   // C, N
   std::size_t vertices = 0, faces = 0;
 };
+
+// CGAL 5.5's File_scanner_OFF trusts the colors of a C...OFF file: scan_color() reads 3
+// values when a line has 2 (or a count that wraps around in size_t when the line is short),
+// and reads 3 on every line after the first colored one, even a line without a color; a color
+// map index is used unchecked (a negative one reads before the map), and a value outside
+// [0, 255] (or [0, 1] for fractions) is converted to unsigned char, which is undefined. So the
+// values that CGAL will take as a color, tok[first...], must be 0, 1, 3 or 4 finite numbers: an
+// index in [0, INT_MAX], or r g b [a] with r g b integers in [0, 255] or all in [0, 1].
+// Returns their count; `what` is "vertex 3" or "face 3", `colored` whether an earlier line of
+// the same kind had a color, which makes one required here.
+inline std::size_t check_off_color(const std::string& path, std::size_t line, const std::string& what,
+                                   const std::vector<std::string_view>& tok, std::size_t first, bool colored)
+{
+  const std::string where = line_prefix(line) + what;
+  const std::size_t k = tok.size() - first;
+  if(k != 0 && k != 1 && k != 3 && k != 4)
+    fail(path, where + " has " + plural(k, "color value", "color values") +
+               " after its " + (what[0] == 'v' ? "coordinates" : "indices") +
+               " (a C...OFF line may have 0, 1, 3 or 4; a missing or extra number?)");
+  if(k == 0 && colored)
+    fail(path, where + " has no color, but an earlier one has (CGAL's OFF reader needs a color on every line after the first colored one)");
+  double v[4] = {0, 0, 0, 0};
+  for(std::size_t c = 0; c < k; ++c)
+    if(parse_double(tok[first + c], v[c]) != Number::ok)
+      fail(path, where + ": color value " + quote_token(tok[first + c]) + " is not a finite number");
+  if(k == 1 && !(v[0] >= 0 && v[0] <= double((std::numeric_limits<int>::max)())))
+    fail(path, where + ": color map index " + quote_token(tok[first]) + " is out of range [0, 2147483647]");
+  if(k >= 3) {
+    const bool integers = std::floor(v[0]) == v[0] && std::floor(v[1]) == v[1] && std::floor(v[2]) == v[2];
+    const double top = integers ? 255 : 1;
+    for(std::size_t c = 0; c < 3; ++c)
+      if(!(v[c] >= 0 && v[c] <= top))
+        fail(path, where + ": color value " + quote_token(tok[first + c]) + " is out of range " +
+                   (integers ? "[0, 255] (integer colors)" : "[0, 1] (fractional colors)"));
+  }
+  return k;
+}
 
 // Scans an OFF file the way CGAL's reader will read it: a header, then one vertex per line,
 // then one face per line; '#' starts a comment. Returns the header; for a binary file only
@@ -322,8 +364,8 @@ inline Off_header scan_off(const std::string& path, Soup_shape& shape)
   // refuse them rather than read out of bounds.
   if(keyword.compare(0, 2, "ST") == 0)
     fail(path, line_prefix(lr.number) + "OFF with texture coordinates (" + quote_token(keyword) + ") is not supported");
-  if(j < keyword.size() && keyword[j] == 'C') ++j;
-  if(j < keyword.size() && keyword[j] == 'N') ++j;
+  if(j < keyword.size() && keyword[j] == 'C') { h.colors = true; ++j; }
+  if(j < keyword.size() && keyword[j] == 'N') { h.normals = true; ++j; }
   if(j < keyword.size() && keyword[j] == '4') { h.homogeneous = true; ++j; }
   const bool n_dimensional = (j < keyword.size() && keyword[j] == 'n');
   if(n_dimensional) ++j;
@@ -336,6 +378,9 @@ inline Off_header scan_off(const std::string& path, Soup_shape& shape)
                ", expected OFF)");
   if(n_dimensional)
     fail(path, line_prefix(lr.number) + "n-dimensional OFF (" + quote_token(keyword) + ") is not supported");
+  // CGAL 5.5's header parser takes a digit as the second letter for a missing header
+  if(keyword.size() > 1 && std::isdigit(static_cast<unsigned char>(keyword[1])))
+    fail(path, line_prefix(lr.number) + quote_token(keyword) + " is not supported (CGAL's OFF reader refuses a digit as the second letter of the keyword)");
 
   // the counts: on the keyword line or the next lines; nothing may follow them on their line
   std::vector<long long> counts;
@@ -369,6 +414,8 @@ inline Off_header scan_off(const std::string& path, Soup_shape& shape)
   shape.vertices = h.vertices;
 
   const std::size_t coords = h.homogeneous ? 4 : 3;
+  const std::size_t normals = h.normals ? coords : 0;   // CGAL reads 3 (4 with 4) normal values
+  bool vertex_colored = false, face_colored = false;
   for(std::size_t i = 0; i < h.vertices; ++i) {
     if(!lr.next_content(line, tok, '#'))
       fail(path, "truncated file: the header declares " + std::to_string(h.vertices) +
@@ -387,6 +434,20 @@ inline Off_header scan_off(const std::string& path, Soup_shape& shape)
       if(c == 3 && d == 0)
         fail(path, line_prefix(lr.number) + "vertex " + std::to_string(i) +
                    " has the homogeneous coordinate w = 0 (a point at infinity, non-finite coordinates)");
+    }
+    if(tok.size() < coords + normals)
+      fail(path, line_prefix(lr.number) + "vertex " + std::to_string(i) + " has " + std::to_string(tok.size()) +
+                 " numbers, expected " + std::to_string(coords) + " coordinates and " + std::to_string(normals) +
+                 " normal values (" + quote_token(keyword) + ")");
+    if(h.colors) {
+      for(std::size_t c = coords; c < coords + normals; ++c) {
+        double d;
+        if(parse_double(tok[c], d) != Number::ok)
+          fail(path, line_prefix(lr.number) + "vertex " + std::to_string(i) + ": normal value " + quote_token(tok[c]) +
+                     " is not a finite number");
+      }
+      if(check_off_color(path, lr.number, "vertex " + std::to_string(i), tok, coords + normals, vertex_colored) != 0)
+        vertex_colored = true;
     }
   }
   // the counts are not trusted for allocations
@@ -417,6 +478,8 @@ inline Off_header scan_off(const std::string& path, Soup_shape& shape)
         fail(path, line_prefix(lr.number) + "face " + std::to_string(f) + " refers to vertex " + std::to_string(id) +
                    ", out of range [0, " + std::to_string(h.vertices) + ")");
     }
+    if(h.colors && check_off_color(path, lr.number, "face " + std::to_string(f), tok, std::size_t(n) + 1, face_colored) != 0)
+      face_colored = true;
     shape.face_sizes.push_back(std::size_t(n));
     shape.face_lines.push_back(lr.number);
   }
