@@ -302,6 +302,36 @@ TEST_CASE("parallel classification and tracing give the sequential result, bit f
   }
 }
 
+// The builder reads a plain Surface_mesh in place and copies any other input once, by
+// elements (other point map) or face by face (other index map); it reuses its cut mesh
+// from one call to the next. None of this may change the result.
+TEST_CASE("input read in place, copied, or reused for many functions: the same graph")
+{
+  Mesh m = test_meshes::genus_surface(2, 3);
+  std::vector<std::vector<double> > frames;
+  for(unsigned k = 0; k < 4; ++k) frames.push_back(test_meshes::random_values(m, 20 + k));
+  frames.push_back(test_meshes::height_values(m, dx, dy, dz));
+  auto identity = m.add_property_map<vertex_descriptor, std::size_t>("v:test_index", 0).first;
+  for(vertex_descriptor v : vertices(m)) identity[v] = std::size_t(v);
+  CGAL::Reeb_graph_builder<Mesh> in_place(m);
+  CGAL::Reeb_graph_builder<Mesh> by_elements(m, CGAL::parameters::vertex_point_map(get(CGAL::vertex_point, m)));
+  CGAL::Reeb_graph_builder<Mesh> by_faces(m, CGAL::parameters::vertex_index_map(identity));
+  for(const auto& values : frames) {
+    auto f = function_map(m, values);
+    Graph fresh, a, b, c;
+    CGAL::compute_reeb_graph(m, f, fresh);
+    in_place(f, a);
+    by_elements(f, b);
+    by_faces(f, c);
+    const std::string expected = dump(fresh);
+    CHECK(dump(a) == expected);
+    CHECK(dump(b) == expected);
+    CHECK(dump(c) == expected);
+    CHECK_EQUAL(num_faces(in_place.cut_mesh()), num_faces(by_faces.cut_mesh()));
+    m.remove_property_map(f);
+  }
+}
+
 TEST_CASE("exact kernel gives the same graph")
 {
   typedef CGAL::Exact_predicates_exact_constructions_kernel EK;

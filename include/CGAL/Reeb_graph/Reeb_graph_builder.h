@@ -7,6 +7,7 @@
 #define CGAL_REEB_GRAPH_REEB_GRAPH_BUILDER_H
 
 #include <CGAL/Reeb_graph/Reeb_graph_types.h>
+#include <CGAL/Reeb_graph/internal/copy_surface_mesh.h>
 #include <CGAL/Reeb_graph/internal/vertex_order.h>
 #include <CGAL/Reeb_graph/internal/classify_critical_points.h>
 #include <CGAL/Reeb_graph/internal/trace_critical_contours.h>
@@ -24,6 +25,7 @@
 #include <random>
 #include <cstddef>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -51,10 +53,12 @@ struct Reeb_graph_step_times
 \ingroup PkgReebGraphRef
 
 Computes Reeb graphs of scalar functions on one triangle mesh. The work that depends on the
-mesh only (validation and a private copy of its connectivity) is done once, in the
-constructor; each call then classifies the vertices, traces the critical contours, cuts the
-copy along them and assembles the graph. This is the tool for time-varying functions;
-`compute_reeb_graph()` is one call of it.
+mesh only is done once, in the constructor: validation, and a private copy of the mesh unless
+it is a `Surface_mesh<Point_3>` read through its own points and indices, which is then read in
+place. Each call classifies the vertices, traces the critical contours, copies the mesh into
+the cut mesh (whose buffers are kept from one call to the next), cuts it along the contours
+and assembles the graph. This is the tool for time-varying functions; `compute_reeb_graph()`
+is one call of it.
 
 \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
 \tparam Traits a model of `ReebGraphTraits`; by default `Reeb_graph_traits` over the kernel
@@ -92,7 +96,7 @@ public:
   explicit Reeb_graph_builder(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
     : traits_(parameters::choose_parameter<Traits>(parameters::get_parameter(np, internal_np::geom_traits)))
   {
-    copy_input(tm, np);
+    prepare_input(tm, np);
     check_manifold_vertices();
   }
 
@@ -117,7 +121,7 @@ public:
     };
     order.assign(input_vertex_, f);
     lap(times_.order);
-    Reeb_graph_internal::classify_vertices<ConcurrencyTag>(base_, order, classes_);
+    Reeb_graph_internal::classify_vertices<ConcurrencyTag>(base(), order, classes_);
     lap(times_.classify);
     // Only the saddles are sorted (O(s log s)), for the hierarchy; the graph needs no order.
     saddles_by_value_.clear();
@@ -127,7 +131,7 @@ public:
               [&order](std::size_t a, std::size_t b) { return order.less(a, b); });
     trace_contours(order);
     lap(times_.trace);
-    Reeb_graph_internal::Contour_cutter<Traits, Order>(base_, order, traits_)(contours_, cut_);
+    Reeb_graph_internal::Contour_cutter<Traits, Order>(base(), order, traits_)(contours_, cut_);
     lap(times_.cut);
     const std::size_t patches = Reeb_graph_internal::label_patches(cut_);
     lap(times_.patches);
@@ -210,16 +214,36 @@ public:
 private:
   typedef typename Cut_mesh::Vertex_index vertex_descriptor;
 
+  // The steps read the input itself when it is a Surface_mesh of the traits' points whose
+  // points and indices are the internal ones; any other input is copied once, here.
   template <class NamedParameters>
-  void copy_input(const TriangleMesh& tm, const NamedParameters& np)
+  void prepare_input(const TriangleMesh& tm, const NamedParameters& np)
   {
     if(!is_triangle_mesh(tm)) throw Reeb_graph_error("the mesh has faces that are not triangles");
     auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
                                             get_const_property_map(vertex_point, tm));
     auto vim = get_initialized_vertex_index_map(tm, np);
+    index_input_vertices(tm, vim);
+    constexpr bool internal_indices = Reeb_graph_internal::Is_surface_mesh<TriangleMesh>::value &&
+        parameters::is_default_parameter<NamedParameters, internal_np::vertex_index_t>::value;
+    if constexpr(internal_indices) {
+      if(!tm.has_garbage()) {
+        if constexpr(std::is_same<TriangleMesh, Cut_mesh>::value &&
+                     parameters::is_default_parameter<NamedParameters, internal_np::vertex_point_t>::value)
+          input_mesh_ = &tm;
+        else
+          Reeb_graph_internal::copy_surface_mesh(tm, own_copy_, [&](input_vertex_descriptor v) { return Point_3(get(vpm, v)); });
+        return;
+      }
+    }
+    copy_faces(tm, vpm, vim);
+  }
+
+  template <class VertexIndexMap>
+  void index_input_vertices(const TriangleMesh& tm, VertexIndexMap vim)
+  {
     const std::size_t n = num_vertices(tm);
     input_vertex_.assign(n, input_vertex_descriptor());
-    std::vector<Point_3> points(n);
     std::vector<bool> hit(n, false);
     std::size_t hits = 0;
     for(auto v : vertices(tm)) {
@@ -229,24 +253,25 @@ private:
       hit[i] = true;
       ++hits;
       input_vertex_[i] = v;
-      points[i] = Point_3(get(vpm, v));
     }
     if(hits != n)   // e.g. a Surface_mesh with removed vertices counts them in num_vertices()
       throw Reeb_graph_error("the vertex index map is not a bijection onto [0, num_vertices) "
                              "(removed elements? call collect_garbage())");
-    base_.clear();
-    base_.reserve(n, num_edges(tm), num_faces(tm));
-    for(const Point_3& p : points) base_.add_vertex(p);
-    if constexpr(Reeb_graph_internal::Is_surface_mesh<TriangleMesh>::value &&
-                 parameters::is_default_parameter<NamedParameters, internal_np::vertex_index_t>::value) {
-      if(!tm.has_garbage()) { copy_connectivity(tm); return; }
-    }
+  }
+
+  // Any other input: face by face, which also finds faces that make an edge non-manifold.
+  template <class VertexPointMap, class VertexIndexMap>
+  void copy_faces(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim)
+  {
+    own_copy_.clear();
+    own_copy_.reserve(num_vertices(tm), num_edges(tm), num_faces(tm));
+    for(input_vertex_descriptor v : input_vertex_) own_copy_.add_vertex(Point_3(get(vpm, v)));
     std::size_t fi = 0;
     for(auto f : faces(tm)) {
       const auto h = halfedge(f, tm);
       const vertex_descriptor a(get(vim, source(h, tm))), b(get(vim, target(h, tm))),
                               c(get(vim, target(next(h, tm), tm)));
-      if(base_.add_face(a, b, c) == Cut_mesh::null_face()) {
+      if(own_copy_.add_face(a, b, c) == Cut_mesh::null_face()) {
         std::ostringstream os;
         os << "face " << fi << " (" << std::size_t(a) << ", " << std::size_t(b) << ", " << std::size_t(c)
            << ") makes the surface non-manifold";
@@ -256,45 +281,36 @@ private:
     }
   }
 
-  // A Surface_mesh without removed elements is copied halfedge by halfedge, indices kept:
-  // much cheaper than add_face(), which searches and relinks around every vertex.
-  template <class SM>
-  void copy_connectivity(const SM& tm)
-  {
-    for(std::size_t e = 0; e < num_edges(tm); ++e) base_.add_edge();
-    for(std::size_t f = 0; f < num_faces(tm); ++f) base_.add_face();
-    for(auto h : halfedges(tm)) {
-      const typename Cut_mesh::Halfedge_index g{typename Cut_mesh::size_type(h)};
-      base_.set_target(g, vertex_descriptor(std::size_t(target(h, tm))));
-      base_.set_next(g, typename Cut_mesh::Halfedge_index(std::size_t(next(h, tm))));
-      base_.set_face(g, is_border(h, tm) ? Cut_mesh::null_face() : typename Cut_mesh::Face_index(std::size_t(face(h, tm))));
-    }
-    for(auto v : vertices(tm))
-      base_.set_halfedge(vertex_descriptor(std::size_t(v)),
-                         halfedge(v, tm) == SM::null_halfedge() ? Cut_mesh::null_halfedge()
-                                                                : typename Cut_mesh::Halfedge_index(std::size_t(halfedge(v, tm))));
-    for(auto f : faces(tm))
-      base_.set_halfedge(typename Cut_mesh::Face_index(std::size_t(f)),
-                         typename Cut_mesh::Halfedge_index(std::size_t(halfedge(f, tm))));
-  }
+  // The uncut mesh the steps read: the input or its private copy.
+  const Cut_mesh& base() const { return input_mesh_ ? *input_mesh_ : own_copy_; }
 
   // A vertex whose faces form several fans around it has no single link to classify: the
   // walk around it misses halfedges, or (open fans linked through the border) meets the
-  // border more than once.
+  // border more than once. The walks of manifold vertices cover every halfedge once.
   void check_manifold_vertices() const
   {
-    std::vector<std::size_t> incoming(num_vertices(base_), 0);
-    for(auto h : halfedges(base_)) ++incoming[std::size_t(target(h, base_))];
-    for(auto v : vertices(base_)) {
-      if(halfedge(v, base_) == Cut_mesh::null_halfedge()) continue;
+    const Cut_mesh& m = base();
+    std::size_t walked = 0;
+    for(auto v : vertices(m)) {
       std::size_t around = 0, borders = 0;
-      for(auto h : halfedges_around_target(halfedge(v, base_), base_)) { ++around; borders += is_border(h, base_); }
-      if(around != incoming[std::size_t(v)] || borders > 1) {
-        std::ostringstream os;
-        os << "vertex " << std::size_t(v) << " is not manifold (its faces form several fans)";
-        throw Reeb_graph_error(os.str());
-      }
+      if(halfedge(v, m) != Cut_mesh::null_halfedge())
+        for(auto h : halfedges_around_target(halfedge(v, m), m)) { ++around; borders += is_border(h, m); }
+      if(borders > 1) throw_not_manifold(v);
+      walked += around;
     }
+    if(walked == num_halfedges(m)) return;
+    std::vector<std::size_t> incoming(num_vertices(m), 0);
+    for(auto h : halfedges(m)) ++incoming[std::size_t(target(h, m))];
+    for(auto v : vertices(m))
+      if(incoming[std::size_t(v)] != (halfedge(v, m) == Cut_mesh::null_halfedge() ? 0 : halfedges_around_target(halfedge(v, m), m).size()))
+        throw_not_manifold(v);
+  }
+
+  [[noreturn]] static void throw_not_manifold(vertex_descriptor v)
+  {
+    std::ostringstream os;
+    os << "vertex " << std::size_t(v) << " is not manifold (its faces form several fans)";
+    throw Reeb_graph_error(os.str());
   }
 
   // Saddles are traced independently, each into its own list; the lists are concatenated in
@@ -306,7 +322,7 @@ private:
     std::vector<std::vector<Reeb_graph_internal::Critical_contour<Cut_mesh> > > traced(saddles.size());
     Reeb_graph_internal::for_each_index<ConcurrencyTag>(saddles.size(), [&](std::size_t i) {
       Reeb_graph_internal::trace_saddle_contours(vertex_descriptor(typename Cut_mesh::size_type(saddles[i])),
-                                                 base_, order, traced[i]);
+                                                 base(), order, traced[i]);
     });
     contours_.clear();
     for(auto& t : traced) std::move(t.begin(), t.end(), std::back_inserter(contours_));
@@ -324,7 +340,8 @@ private:
 
   Traits traits_;
   std::vector<input_vertex_descriptor> input_vertex_;
-  Cut_mesh base_;
+  const Cut_mesh* input_mesh_ = nullptr;   // when the steps read the input itself
+  Cut_mesh own_copy_;
   std::vector<Reeb_graph_internal::Vertex_class> classes_;
   std::vector<Reeb_graph_internal::Critical_contour<Cut_mesh> > contours_;
   Reeb_graph_internal::Cut_mesh<Point_3> cut_;

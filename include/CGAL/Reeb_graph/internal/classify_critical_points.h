@@ -37,26 +37,33 @@ last_incoming_halfedge(typename boost::graph_traits<Mesh>::vertex_descriptor v, 
   return h0;
 }
 
-// The face between the link vertices source(h) and target(next(h)) is face(h): a link edge
-// is a sign change when the level of v separates its two ends. For a border vertex the link
-// is a path and the border "face" is skipped.
+// One rotation around v. The halfedges h around v come in link order, and the link edge in
+// face(h) joins source(h) to the source of the next halfedge: a sign change when the level of
+// v separates them. A border halfedge has no face, so for a border vertex the link is a path
+// (the count does not depend on where the rotation starts).
 template <class Mesh, class Order>
 Vertex_class classify_vertex(typename boost::graph_traits<Mesh>::vertex_descriptor v,
                              const Mesh& m, const Order& order)
 {
   Vertex_class c;
-  if(halfedge(v, m) == boost::graph_traits<Mesh>::null_halfedge()) { c.isolated = true; return c; }
+  const auto h0 = halfedge(v, m);
+  if(h0 == boost::graph_traits<Mesh>::null_halfedge()) { c.isolated = true; return c; }
   const std::size_t iv = v;
   int changes = 0;
   bool first_lower = false, any_face = false;
-  const auto last = last_incoming_halfedge(v, m);
-  for(auto h : halfedges_around_target(last, m)) {
-    if(is_border(h, m)) { c.on_border = true; continue; }
-    const bool a_lower = order.less(std::size_t(source(h, m)), iv);
-    const bool b_lower = order.less(std::size_t(target(next(h, m), m)), iv);
-    if(!any_face) { first_lower = a_lower; any_face = true; }
-    if(a_lower != b_lower) ++changes;
-  }
+  auto h = h0;
+  bool h_lower = order.less(std::size_t(source(h, m)), iv);
+  do {
+    const auto h_next = opposite(next(h, m), m);
+    const bool next_lower = order.less(std::size_t(source(h_next, m)), iv);
+    if(is_border(h, m)) c.on_border = true;
+    else {
+      if(!any_face) { first_lower = h_lower; any_face = true; }
+      if(h_lower != next_lower) ++changes;
+    }
+    h = h_next;
+    h_lower = next_lower;
+  } while(h != h0);
   if(!any_face) { c.isolated = true; return c; }
   if(changes == 0) {
     c.type = first_lower ? Critical_point_type::maximum : Critical_point_type::minimum;

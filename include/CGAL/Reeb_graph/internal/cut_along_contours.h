@@ -8,6 +8,7 @@
 #define CGAL_REEB_GRAPH_INTERNAL_CUT_ALONG_CONTOURS_H
 
 #include <CGAL/Reeb_graph/internal/trace_critical_contours.h>
+#include <CGAL/Reeb_graph/internal/copy_surface_mesh.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/number_utils.h>
 #include <CGAL/Surface_mesh.h>
@@ -72,10 +73,15 @@ public:
   Contour_cutter(const Mesh& input, const Order& order, const Traits& traits)
     : input_(input), order_(order), traits_(traits) {}
 
-  // `cut` starts as a copy of the input mesh (its buffers are reused between calls).
+  // `cut` starts as a copy of the input mesh; its buffers are reused between calls.
   void operator()(const std::vector<Critical_contour<Mesh> >& contours, Cut& cut)
   {
-    cut.mesh = input_;
+    // Each crossing adds a vertex and an edge, and (with the triangulation of the pieces) about
+    // two faces and two more edges: room for them is made once, with the copy.
+    std::size_t crossings = 0;
+    for(const auto& c : contours) crossings += c.crossed.size();
+    copy_surface_mesh(input_, cut.mesh, [this](vertex_descriptor v) { return input_.point(v); },
+                      crossings, 3 * crossings + contours.size(), 2 * crossings + contours.size());
     cut.input_vertices = num_vertices(input_);
     cut.inserted_key.clear();
     cut.is_contour = cut.mesh.template add_property_map<typename Mesh::Edge_index, bool>("e:contour", false).first;
@@ -83,12 +89,6 @@ public:
     cut.contour_crossings.assign(contours.size(), {});
     cut.first_chord.assign(contours.size(), Mesh::null_halfedge());
     rank_contours(contours);
-    // Each crossing adds a vertex and an edge, and (with the triangulation of the pieces) about
-    // two faces and two more edges: reserve once instead of growing the arrays step by step.
-    std::size_t crossings = 0;
-    for(const auto& c : contours) crossings += c.crossed.size();
-    cut.mesh.reserve(num_vertices(input_) + crossings, num_edges(input_) + 3 * crossings + contours.size(),
-                     num_faces(input_) + 2 * crossings + contours.size());
     split_crossed_edges(contours, cut);
     split_crossed_faces(contours, cut);
   }
