@@ -660,19 +660,7 @@ private:
     const auto topology = compute_region_topology(
         seg_->mesh, patches, [&label](typename Mesh::Face_index f) { return label[std::size_t(f)]; },
         [&contour](typename Mesh::Edge_index e) { return contour.second ? bool(contour.first[e]) : true; });
-    seg_->patches.assign(patches, typename Segmentation::Patch());
-    for(std::size_t i = 0; i < patches; ++i) {
-      const Region_topology& t = topology[i];
-      auto& p = seg_->patches[i];
-      p.faces = t.faces;
-      p.boundary_components = t.boundary_cycles;
-      p.critical_boundary_components = t.cut_boundary_cycles;
-      p.genus = t.genus();
-      p.area = t.area;
-      p.type = t.cut_boundary_cycles == 0 ? (t.boundary_cycles == 0 ? Reeb_graph_patch_type::sphere : Reeb_graph_patch_type::disk)
-             : t.cut_boundary_cycles == 1 ? Reeb_graph_patch_type::cone
-             : t.cut_boundary_cycles == 2 ? Reeb_graph_patch_type::cylinder : Reeb_graph_patch_type::junction;
-    }
+    seg_->patches = std::vector<typename Segmentation::Patch>(topology.begin(), topology.end());
     // The loops at the ends of each arc: the loops of its lower (upper) node that still
     // separate it from another patch. (A leaf patch merged across a saddle of multiplicity 2
     // or more can bring a loop of the lower node whose lower side is in the patch.)

@@ -62,6 +62,19 @@ public:
     /// the critical loops at its two ends: indices in `loops`, at the lower and at the upper node of the arc
     std::vector<std::size_t> lower_loops, upper_loops;
     /// @}
+
+    /// \cond SKIP_IN_MANUAL
+    Patch() = default;
+    // The shape of a region of the cut mesh, from its boundary cycles.
+    explicit Patch(const Reeb_graph_internal::Region_topology& t)
+      : faces(t.faces), boundary_components(t.boundary_cycles),
+        critical_boundary_components(t.cut_boundary_cycles), genus(t.genus()), area(t.area)
+    {
+      type = t.cut_boundary_cycles == 0 ? (t.boundary_cycles == 0 ? Reeb_graph_patch_type::sphere : Reeb_graph_patch_type::disk)
+           : t.cut_boundary_cycles == 1 ? Reeb_graph_patch_type::cone
+           : t.cut_boundary_cycles == 2 ? Reeb_graph_patch_type::cylinder : Reeb_graph_patch_type::junction;
+    }
+    /// \endcond
   };
 
   /// One critical loop of a saddle (an arc to the border on surfaces with border).
@@ -105,19 +118,7 @@ private:
     const auto topology = Reeb_graph_internal::compute_region_topology(
         mesh, number_of_arcs, [this](typename Mesh::Face_index f) { return face_patch[std::size_t(f)]; },
         [&is_contour](typename Mesh::Edge_index e) { return bool(is_contour[e]); });
-    patches.assign(number_of_arcs, Patch());
-    for(std::size_t i = 0; i < number_of_arcs; ++i) {
-      const auto& t = topology[i];
-      Patch& p = patches[i];
-      p.faces = t.faces;
-      p.boundary_components = t.boundary_cycles;
-      p.critical_boundary_components = t.cut_boundary_cycles;
-      p.genus = t.genus();
-      p.area = t.area;
-      p.type = t.cut_boundary_cycles == 0 ? (t.boundary_cycles == 0 ? Reeb_graph_patch_type::sphere : Reeb_graph_patch_type::disk)
-             : t.cut_boundary_cycles == 1 ? Reeb_graph_patch_type::cone
-             : t.cut_boundary_cycles == 2 ? Reeb_graph_patch_type::cylinder : Reeb_graph_patch_type::junction;
-    }
+    patches = std::vector<Patch>(topology.begin(), topology.end());
     // The loops at the ends of an arc: those of the first and last patches of its chain.
     const auto& assembly = builder.assembly();
     for(std::size_t q = 0; q < assembly.patch_ends.size(); ++q) {
