@@ -3,34 +3,53 @@
 # second build directory, build-asan, and runs ctest there. Any sanitizer report fails the
 # test that shows it (UBSan halts on the first error, ASan also reports leaks).
 #
-#   scripts/sanitize.sh            (REEB_GRAPH_JOBS=N to build and test with N jobs, default nproc)
+#   scripts/sanitize.sh            everything: the 8 test programs and all example programs
+#   scripts/sanitize.sh tests      the 8 test programs and the reeb_graph tool (which
+#                                  test_reliability runs, and example_reeb_graph): what CI runs,
+#                                  the other examples run in the normal build only
+#
+# Environment: REEB_GRAPH_JOBS=N (build and test jobs, default nproc), REEB_GRAPH_SANITIZE_BUILD
+# (the build directory, default build-asan), REEB_GRAPH_SANITIZE_FLAGS (extra compiler flags).
 #
 # Build type Debug with -O1 -g1: CGAL's assertions stay on, the code is fast enough for the
 # tests, and line tables are enough for the stack traces. REEB_GRAPH_QUICK=1 makes the slowest
 # tests (test_reeb_graph, test_reliability) use fewer random fields and smaller shared meshes.
+# -D_GLIBCXX_SANITIZE_VECTOR=1 makes ASan see reads past size() inside a vector's capacity
+# (container-overflow), the way CGAL 5.5's OFF reader overflowed on colors.
 #
-# REEB_GRAPH_SANITIZE_FLAGS: extra compiler flags. CGAL 5.5's Eigen_sparse_matrix leaves
-# m_is_symmetric uninitialized in its default constructor and swap() loads it, which UBSan
-# reports ("load of value 199, which is not a valid value for type 'bool'") in the heat method
-# behind compute_geodesic_distance_function (test_scalar_functions,
-# example_geodesic_distance_example); REEB_GRAPH_SANITIZE_FLAGS=-fno-sanitize=bool turns that
-# one check off.
+# One known finding in CGAL, suppressed: CGAL 5.5's Eigen_sparse_matrix leaves m_is_symmetric
+# uninitialized in its default constructor and swap() loads it ("load of value 199, which is
+# not a valid value for type 'bool'"), in the heat method behind compute_geodesic_distance_function
+# (test_scalar_functions, example_geodesic_distance_example). Only the bool check is
+# recoverable (-fsanitize-recover=bool) and scripts/ubsan_suppressions.txt suppresses it in
+# that header alone; a bool load anywhere else still halts the test.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-build="$root/build-asan"
+scope="${1:-all}"
+case "$scope" in all|tests) ;; *) echo "usage: $0 [all|tests]" >&2; exit 2 ;; esac
+build="${REEB_GRAPH_SANITIZE_BUILD:-$root/build-asan}"
 jobs="${REEB_GRAPH_JOBS:-$(nproc)}"
 start=$(date +%s)
 bash "$root/scripts/install_dependencies.sh"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
-      -DCMAKE_CXX_FLAGS="${REEB_GRAPH_SANITIZE_FLAGS:-}" \
+      -DCMAKE_CXX_FLAGS="-D_GLIBCXX_SANITIZE_VECTOR=1 -fsanitize-recover=bool ${REEB_GRAPH_SANITIZE_FLAGS:-}" \
       -DREEB_GRAPH_SANITIZE=ON -DREEB_GRAPH_BUILD_TESTS=ON -DREEB_GRAPH_BUILD_EXAMPLES=ON >/dev/null
-cmake --build "$build" -j"$jobs"
+select='.'
+if [ "$scope" = tests ]; then
+  # the test programs by their ctest names (test_*), and the tool
+  mapfile -t targets < <(cd "$build" && ctest -N | sed -n 's/^ *Test *#[0-9]*: \(test_[A-Za-z0-9_]*\)$/\1/p')
+  [ ${#targets[@]} -gt 0 ] || { echo "sanitize.sh: no test programs found" >&2; exit 1; }
+  select="^($(IFS='|'; echo "${targets[*]}")|example_reeb_graph)\$"
+  cmake --build "$build" -j"$jobs" --target "${targets[@]}" reeb_graph
+else
+  cmake --build "$build" -j"$jobs"
+fi
 built=$(date +%s)
-echo "sanitize.sh: built in $((built - start)) s"
+echo "sanitize.sh ($scope): built in $((built - start)) s"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:check_initialization_order=1"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$root/scripts/ubsan_suppressions.txt"
 export REEB_GRAPH_QUICK=1
 status=0
-(cd "$build" && ctest --output-on-failure -j"$jobs" --timeout 1200) || status=$?
-echo "sanitize.sh: tests in $(( $(date +%s) - built )) s, total $(( $(date +%s) - start )) s"
+(cd "$build" && ctest --output-on-failure -j"$jobs" --timeout 1200 -R "$select") || status=$?
+echo "sanitize.sh ($scope): tests in $(( $(date +%s) - built )) s, total $(( $(date +%s) - start )) s"
 exit "$status"
