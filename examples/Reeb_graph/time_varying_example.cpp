@@ -1,5 +1,5 @@
 // Reeb graphs of a time-varying function (paper, section 4.3): one Reeb_graph_builder does the
-// work that depends on the mesh only (validation, private copy of the connectivity) once,
+// work that depends on the mesh only (validation; a copy only for other mesh types) once,
 // and then computes the graph of every frame. Here the frames are height functions along a
 // direction that turns around the mesh.
 //

@@ -224,7 +224,8 @@ private:
   // triangle is the least flat, so that no zero-area triangle is created where avoidable.
   void triangulate_convex_piece(face_descriptor p, std::uint32_t origin, Mesh& m)
   {
-    std::vector<halfedge_descriptor> cycle;
+    std::vector<halfedge_descriptor>& cycle = piece_cycle_;
+    cycle.clear();
     for(halfedge_descriptor h : halfedges_around_face(halfedge(p, m), m)) cycle.push_back(h);
     const std::size_t k = cycle.size();
     if(k <= 3) return;
@@ -264,6 +265,7 @@ private:
   std::vector<std::uint32_t> rank_;                  // per contour
   std::vector<std::vector<Ends> > ends_;             // per contour crossing
   std::vector<std::uint32_t> new_face_origin_;       // input face of each face made by a chord
+  std::vector<halfedge_descriptor> piece_cycle_;     // buffer of triangulate_convex_piece
 };
 
 } // namespace Reeb_graph_internal
