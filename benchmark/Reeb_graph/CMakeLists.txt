@@ -18,7 +18,8 @@ endif()
 # Debug information costs nothing at run time and lets perf / callgrind name the functions.
 target_compile_options(reeb_graph_benchmark PRIVATE -g)
 target_compile_definitions(reeb_graph_benchmark PRIVATE
-  REEB_GRAPH_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+  REEB_GRAPH_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/data/meshes"
+  REEB_GRAPH_BUNDLED_MESH="${PROJECT_SOURCE_DIR}/examples/Reeb_graph/data/genus2.off")
 
 if(REEB_GRAPH_BENCHMARK_WITH_VTK)
   # vtkReebGraph lives in the CommonDataModel module in VTK 9.1 (there is no separate

@@ -13,11 +13,18 @@
 //                on the cut mesh, max(s,1) times (extrapolated past a time budget);
 //   vtk          vtkReebGraph::Build(vtkPolyData*, vtkDataArray*) on the same mesh and values
 //                (when built with VTK), stopped past a time budget; node/arc agreement.
+// Two more sections use the same machinery:
+//   functions    each scalar function of the package (height, geodesic distance, harmonic,
+//                Laplacian eigenfunction) on the largest shared mesh and a 1M-vertex torus,
+//                next to compute_reeb_graph on its result: which of the two dominates;
+//   frames       a time-varying function (a slowly turning height): per-frame time of one
+//                Reeb_graph_builder reused for every frame vs a fresh compute_reeb_graph.
 // It writes raw.csv (one line per run), table.md (medians and ratios) and scaling.svg
 // (log-log plots, drawn here: no plotting library).
 //
 //   reeb_graph_benchmark [--quick] [--out DIR] [--data DIR] [--no-vtk] [--only SUBSTRING]
 //                        [--max-n N] [--vtk-budget S] [--incremental-budget S] [--mem-limit-gb G]
+//                        [--sections graph,functions,frames] [--function-budget S] [--frames K]
 //   reeb_graph_benchmark --profile SPEC [--function smooth|noisy] [--repeat K]
 //       runs only our builder, in this process (for perf / valgrind); SPEC is torus:N,
 //       loop:NAME:LEVELS (Loop subdivision of a shared mesh) or a mesh file.
@@ -25,6 +32,12 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Reeb_graph.h>
+#include <CGAL/Reeb_graph/geodesic_distance_function.h>
+#include <CGAL/Reeb_graph/harmonic_function.h>
+#include <CGAL/Reeb_graph/height_function.h>
+#ifdef REEB_GRAPH_HAS_SPECTRA
+#include <CGAL/Reeb_graph/laplacian_eigenfunctions.h>
+#endif
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
@@ -106,6 +119,11 @@ struct Options
   int repeats_small = 5, repeats_large = 3;
   std::size_t large_n = 200000;     // meshes with at least this many vertices are "large"
   double noise_saddle_ratio = 0.1;  // noisy f: target s / n
+  // the parts of the run: "graph" (the series above), "functions", "frames"
+  std::set<std::string> sections = {"graph", "functions", "frames"};
+  double function_budget = 600;     // seconds for one scalar function (compute_reeb_graph comes on top)
+  int frames = 16;                  // frames of the time-varying function
+  std::string bundled_mesh = REEB_GRAPH_BUNDLED_MESH;   // the examples' genus-2 mesh
   // profile mode
   std::string profile;
   std::string profile_function = "smooth";
@@ -622,6 +640,148 @@ void job_vtk(const Mesh& mesh, const std::vector<double>& values, bool signature
 #endif
 
 // ------------------------------------------------------------------------------------------
+// Scalar functions of the package (section "functions"): each job computes one function
+// through the public API, then compute_reeb_graph on it (job_ours), in the same child, so
+// that the values need not travel back to the parent.
+
+struct Scalar_function_spec
+{
+  std::string label;         // short, for raw.csv
+  std::string description;   // for the table
+  // Fills f and returns what the function chose or reports (source, pair, residual, eigenvalue).
+  std::function<std::string(const Mesh&, Scalar_map, Vertex source)> compute;
+};
+
+const K::Vector_3 height_direction(0.3, 0.5, 0.81);
+
+// The source of the geodesic distance: the lowest vertex along the height direction, an
+// extremity of the shape (vertex 0 can be anywhere, e.g. in the middle of a torus row).
+Vertex lowest_vertex(const Mesh& m)
+{
+  const std::vector<double> h = height_values(m);
+  return Vertex(Mesh::size_type(std::min_element(h.begin(), h.end()) - h.begin()));
+}
+
+std::string geodesic(const Mesh& m, Scalar_map f, Vertex source, CGAL::Geodesic_mode mode)
+{
+  CGAL::compute_geodesic_distance_function(m, f, std::vector<Vertex>{source}, mode);
+  return "source " + std::to_string(std::size_t(source));
+}
+
+std::string harmonic_far_pair(const Mesh& m, Scalar_map f, CGAL::Laplacian_weights weights)
+{
+  const auto r = CGAL::compute_harmonic_function_between_far_vertices(m, f, weights);
+  std::ostringstream os;
+  os << "pair " << r.minimum_index << " → " << r.maximum_index << "; residual " << std::setprecision(2)
+     << r.relative_residual;
+  return os.str();
+}
+
+#ifdef REEB_GRAPH_HAS_SPECTRA
+std::string first_eigenfunction(const Mesh& m, Scalar_map f, CGAL::Laplacian_eigenproblem problem)
+{
+  CGAL::Laplacian_eigen_options options;
+  options.problem = problem;
+  const CGAL::Laplacian_eigenfunction_result r = CGAL::compute_laplacian_eigenfunction(m, f, 1, options);
+  std::ostringstream os;
+  os << "λ1 = " << std::setprecision(4) << r.eigenvalue << (r.repeated ? " (repeated)" : "") << "; Krylov "
+     << r.krylov_dimension;
+  return os.str();
+}
+#endif
+
+std::vector<Scalar_function_spec> scalar_functions()
+{
+  typedef CGAL::Laplacian_weights W;
+  std::vector<Scalar_function_spec> fs = {
+    {"height", "height along (0.3, 0.5, 0.81)",
+     [](const Mesh& m, Scalar_map f, Vertex) { CGAL::compute_height_function(m, f, height_direction); return std::string(); }},
+    {"geodesic-direct", "geodesic distance, heat method, direct",
+     [](const Mesh& m, Scalar_map f, Vertex s) { return geodesic(m, f, s, CGAL::Geodesic_mode::direct); }},
+    {"geodesic-idt", "geodesic distance, heat method, intrinsic Delaunay",
+     [](const Mesh& m, Scalar_map f, Vertex s) { return geodesic(m, f, s, CGAL::Geodesic_mode::intrinsic_delaunay); }},
+    {"harmonic-cot", "harmonic, far pair, cotangent weights",
+     [](const Mesh& m, Scalar_map f, Vertex) { return harmonic_far_pair(m, f, W::cotangent); }},
+    {"harmonic-mean_value", "harmonic, far pair, mean-value weights",
+     [](const Mesh& m, Scalar_map f, Vertex) { return harmonic_far_pair(m, f, W::mean_value); }},
+    {"harmonic-uniform", "harmonic, far pair, uniform weights",
+     [](const Mesh& m, Scalar_map f, Vertex) { return harmonic_far_pair(m, f, W::uniform); }}};
+#ifdef REEB_GRAPH_HAS_SPECTRA
+  typedef CGAL::Laplacian_eigenproblem P;
+  fs.push_back({"eigen1-cot", "1st eigenfunction, L_cot f = λ B f (lumped B)",
+                [](const Mesh& m, Scalar_map f, Vertex) { return first_eigenfunction(m, f, P::cotangent); }});
+  fs.push_back({"eigen1-graph", "1st eigenfunction, graph Laplacian L f = λ f",
+                [](const Mesh& m, Scalar_map f, Vertex) { return first_eigenfunction(m, f, P::uniform); }});
+#endif
+  return fs;
+}
+
+void job_scalar_function(const Mesh& mesh, Scalar_map f, const Scalar_function_spec& spec, Vertex source, Kv& kv)
+{
+  const long base = memory_baseline_kb();
+  const double c0 = cpu_seconds();
+  const double t0 = now_seconds();
+  const std::string info = spec.compute(mesh, f, source);
+  kv.put_double("fn_seconds", now_seconds() - t0);
+  kv.put_double("fn_cpu", cpu_seconds() - c0);
+  kv.put("fn_peak_kb", memory_peak_above_kb(base));
+  kv.put("fn_info", one_line(info));
+  std::vector<double> values(num_vertices(mesh));
+  for(Vertex v : vertices(mesh)) values[std::size_t(v)] = f[v];
+  kv.put("s", count_saddles(mesh, values).saddles);
+  // The function's times must survive a failure of the graph (run_in_child drops the keys of
+  // a job that throws).
+  try { job_ours(mesh, f, false, kv); }
+  catch(const std::exception& e) { kv.put("rg_error", one_line(e.what())); }
+}
+
+// ------------------------------------------------------------------------------------------
+// Time-varying function (section "frames"): the height along a direction that turns by 2
+// degrees per frame about the z axis, starting at the benchmark's height direction.
+
+K::Vector_3 frame_direction(int k)
+{
+  const double a = double(k) * 2 * pi / 180;
+  const double x = height_direction.x(), y = height_direction.y();
+  return K::Vector_3(x * std::cos(a) - y * std::sin(a), x * std::sin(a) + y * std::cos(a), height_direction.z());
+}
+
+// Per frame, the same f is given to a fresh compute_reeb_graph and to one builder made before
+// the first frame; both write into an output graph reused across frames, so that the only
+// difference is the builder. The two alternate in which runs first, so that neither always
+// finds the mesh and f warm in the caches; the graphs are compared (they must be equal).
+void job_frames(const Mesh& mesh, Scalar_map f, int frames, Kv& kv)
+{
+  const double c0 = cpu_seconds();
+  const double t0 = now_seconds();
+  CGAL::Reeb_graph_builder<Mesh> builder(mesh);
+  kv.put_double("setup", now_seconds() - t0);
+  kv.put_double("setup_cpu", cpu_seconds() - c0);
+  Graph reused, fresh;
+  std::size_t same = 0, nodes_min = std::size_t(-1), nodes_max = 0;
+  for(int k = 0; k < frames; ++k) {
+    CGAL::compute_height_function(mesh, f, frame_direction(k));
+    auto timed = [&](const char* key, const std::function<void()>& call) {
+      const double c = cpu_seconds(), t = now_seconds();
+      call();
+      kv.put_double(std::string(key) + std::to_string(k), now_seconds() - t);
+      kv.put_double(std::string(key) + "cpu" + std::to_string(k), cpu_seconds() - c);
+    };
+    auto run_fresh = [&] { timed("fresh", [&] { CGAL::compute_reeb_graph(mesh, f, fresh); }); };
+    auto run_builder = [&] { timed("builder", [&] { builder(f, reused); }); };
+    if(k % 2 == 0) { run_fresh(); run_builder(); }
+    else { run_builder(); run_fresh(); }
+    same += signature_nodes(fresh) == signature_nodes(reused) && signature_arcs(fresh) == signature_arcs(reused);
+    nodes_min = std::min<std::size_t>(nodes_min, num_vertices(reused));
+    nodes_max = std::max<std::size_t>(nodes_max, num_vertices(reused));
+  }
+  kv.put("same_graphs", same);
+  kv.put("nodes_min", nodes_min);
+  kv.put("nodes_max", nodes_max);
+  kv.put("loops", CGAL::number_of_loops(reused));
+}
+
+// ------------------------------------------------------------------------------------------
 // Results
 
 double median(std::vector<double> v)
@@ -631,6 +791,12 @@ double median(std::vector<double> v)
   std::sort(v.begin(), v.end());
   const std::size_t k = v.size();
   return k % 2 ? v[k / 2] : 0.5 * (v[k / 2 - 1] + v[k / 2]);
+}
+
+// Long runs get fewer repeats: 3 past 4 s, 1 past 15 s.
+bool enough_runs(double seconds_of_last_run, int runs)
+{
+  return (seconds_of_last_run > 15 && runs >= 1) || (seconds_of_last_run > 4 && runs >= 3);
 }
 
 struct Summary
@@ -659,6 +825,38 @@ struct Summary
   std::size_t vtk_nodes = 0, vtk_arcs = 0;
   std::string agreement;
 };
+
+// One scalar function on one mesh (section "functions"): medians over the repeats.
+struct Function_summary
+{
+  std::string mesh, label, description;
+  std::size_t n = 0;
+  double load = std::nan("");        // 1-minute load average when the function's runs started
+  std::string status = "not run", message, info;
+  std::string rg_status = "not run", rg_message;
+  int runs = 0;
+  std::map<std::string, double> median;     // fn_seconds, fn_cpu, fn_peak_kb, seconds, cpu, peak_kb
+  std::map<std::string, std::string> graph; // s, nodes, arcs, loops, L
+};
+
+// The time-varying function on one mesh (section "frames"): medians over the frames.
+struct Frames_summary
+{
+  std::string mesh;
+  std::size_t n = 0;
+  int frames = 0;
+  double load = std::nan("");
+  std::string status = "not run", message;
+  double setup = std::nan(""), builder = std::nan(""), builder_cpu = std::nan(""), fresh = std::nan(""),
+         fresh_cpu = std::nan(""), builder_with_setup = std::nan("");   // the last one: mean per frame
+  std::size_t same_graphs = 0, nodes_min = 0, nodes_max = 0;
+};
+
+double load_average()
+{
+  double load[1];
+  return getloadavg(load, 1) == 1 ? load[0] : std::nan("");
+}
 
 std::string fmt(double x, int digits = 3)
 {
@@ -778,9 +976,7 @@ public:
             sig_nodes = res.str("sig_nodes"); sig_arcs = res.str("sig_arcs");
           }
           ++c.ours_runs;
-          // Long runs: fewer repeats (3 past a few seconds, 1 past half a minute).
-          const double t = res.num("seconds");
-          if((t > 15 && c.ours_runs >= 1) || (t > 4 && c.ours_runs >= 3)) break;
+          if(enough_runs(res.num("seconds"), c.ours_runs)) break;
         }
         for(auto& kvp : samples) c.ours[kvp.first] = median(kvp.second);
       }
@@ -853,6 +1049,92 @@ public:
   }
   const std::vector<Summary>& results() const { return results_; }
 
+  // Section "functions": every scalar function of the package on `mesh`, each followed by
+  // compute_reeb_graph on its values; repeats as for ours, fewer when long.
+  void run_functions(const std::string& name, Mesh& mesh)
+  {
+    if(!wanted(name) || (opt_.max_n && num_vertices(mesh) > opt_.max_n)) return;
+    const std::size_t n = num_vertices(mesh);
+    const int repeats = n >= opt_.large_n ? opt_.repeats_large : opt_.repeats_small;
+    const Vertex source = lowest_vertex(mesh);
+    Scalar_map f = mesh.add_property_map<Vertex, double>("v:bench_f", 0).first;
+    std::cout << "[functions] " << name << ": n=" << n << std::flush;
+    for(const Scalar_function_spec& spec : scalar_functions()) {
+      Function_summary c;
+      c.mesh = name; c.label = spec.label; c.description = spec.description; c.n = n; c.load = load_average();
+      Summary row = csv_row("functions", name, mesh, spec.label);
+      std::map<std::string, std::vector<double> > samples;
+      for(int r = 0; r < repeats; ++r) {
+        Child_result res = run_in_child([&](Kv& kv) { job_scalar_function(mesh, f, spec, source, kv); },
+                                        opt_.function_budget + opt_.ours_budget, opt_.mem_limit_gb);
+        row.s = std::size_t(res.num("s", 0));
+        raw_.row(row, "function", r, with_values(res, {{"seconds", res.str("fn_seconds")}, {"peak_kb", res.str("fn_peak_kb")}}),
+                 "cpu=" + res.str("fn_cpu") + " " + res.str("fn_info"));
+        if(res.status != "ok") {
+          if(c.runs == 0) { c.status = res.status; c.message = res.message; }
+          break;
+        }
+        c.status = "ok";
+        c.info = res.str("fn_info");
+        for(const char* k : {"fn_seconds", "fn_cpu", "fn_peak_kb"}) samples[k].push_back(res.num(k));
+        Child_result graph = res;
+        if(!res.str("rg_error").empty()) { graph.status = "error"; graph.message = res.str("rg_error"); }
+        raw_.row(row, "ours", r, graph, "cpu=" + res.str("cpu") + " loops=" + res.str("loops") +
+                                         " saddle_nodes=" + res.str("saddle_nodes"));
+        c.rg_status = graph.status; c.rg_message = graph.message;
+        if(graph.status == "ok") {
+          for(const char* k : {"seconds", "cpu", "peak_kb"}) samples[k].push_back(res.num(k));
+          for(const char* k : {"s", "nodes", "arcs", "loops", "L"}) c.graph[k] = res.str(k);
+        }
+        ++c.runs;
+        if(enough_runs(res.num("fn_seconds") + res.num("seconds", 0), c.runs)) break;
+      }
+      for(auto& kvp : samples) c.median[kvp.first] = median(kvp.second);
+      std::cout << " | " << spec.label << " " << (c.status == "ok" ? fmt_ms(c.median["fn_seconds"]) + "ms" : c.status)
+                << " rg " << (c.rg_status == "ok" ? fmt_ms(c.median["seconds"]) + "ms" : c.rg_status) << std::flush;
+      function_results_.push_back(c);
+    }
+    mesh.remove_property_map(f);
+    std::cout << std::endl;
+  }
+
+  // Section "frames": the time-varying function on `mesh`, one child for all frames.
+  void run_frames(const std::string& name, Mesh& mesh)
+  {
+    if(!wanted(name) || (opt_.max_n && num_vertices(mesh) > opt_.max_n)) return;
+    Frames_summary c;
+    c.mesh = name; c.n = num_vertices(mesh); c.frames = opt_.frames; c.load = load_average();
+    std::cout << "[frames] " << name << ": n=" << c.n << std::flush;
+    Scalar_map f = mesh.add_property_map<Vertex, double>("v:bench_f", 0).first;
+    Child_result res = run_in_child([&](Kv& kv) { job_frames(mesh, f, opt_.frames, kv); }, 2 * opt_.ours_budget,
+                                    opt_.mem_limit_gb);
+    mesh.remove_property_map(f);
+    c.status = res.status; c.message = res.message;
+    Summary row = csv_row("frames", name, mesh, "turning-height");
+    raw_.row(row, "builder-setup", 0, with_values(res, {{"seconds", res.str("setup")}}), "cpu=" + res.str("setup_cpu"));
+    if(res.status != "ok") { frame_results_.push_back(c); std::cout << " " << res.status << std::endl; return; }
+    std::vector<double> builder, builder_cpu, fresh, fresh_cpu;
+    for(int k = 0; k < opt_.frames; ++k) {
+      const std::string i = std::to_string(k);
+      for(const char* method : {"fresh", "builder"})
+        raw_.row(row, method, k, with_values(res, {{"seconds", res.str(method + i)}}),
+                 "cpu=" + res.str(method + std::string("cpu") + i));
+      builder.push_back(res.num("builder" + i)); builder_cpu.push_back(res.num("buildercpu" + i));
+      fresh.push_back(res.num("fresh" + i)); fresh_cpu.push_back(res.num("freshcpu" + i));
+    }
+    c.setup = res.num("setup");
+    c.builder = median(builder); c.builder_cpu = median(builder_cpu);
+    c.fresh = median(fresh); c.fresh_cpu = median(fresh_cpu);
+    c.builder_with_setup = (c.setup + std::accumulate(builder.begin(), builder.end(), 0.0)) / double(opt_.frames);
+    c.same_graphs = std::size_t(res.num("same_graphs"));
+    c.nodes_min = std::size_t(res.num("nodes_min")); c.nodes_max = std::size_t(res.num("nodes_max"));
+    std::cout << " builder " << fmt_ms(c.builder) << "ms fresh " << fmt_ms(c.fresh) << "ms per frame" << std::endl;
+    frame_results_.push_back(c);
+  }
+
+  const std::vector<Function_summary>& function_results() const { return function_results_; }
+  const std::vector<Frames_summary>& frame_results() const { return frame_results_; }
+
 private:
   static std::vector<long long> parse_ids(const std::string& s)
   {
@@ -906,9 +1188,27 @@ private:
     out << "arcs only in VTK (with multiplicity):"; for(auto& a : only_va) out << " (" << a.first << ',' << a.second << ')'; out << '\n';
   }
 
+  // The mesh columns of a raw.csv row of the sections "functions" and "frames".
+  static Summary csv_row(const std::string& series, const std::string& name, const Mesh& mesh, const std::string& function)
+  {
+    Summary row;
+    row.series = series; row.mesh = name; row.n = num_vertices(mesh); row.faces = num_faces(mesh); row.function = function;
+    return row;
+  }
+
+  // A raw.csv row for one of several measurements a child reported: its status, other values.
+  static Child_result with_values(const Child_result& r, const std::map<std::string, std::string>& values)
+  {
+    Child_result part;
+    part.status = r.status; part.message = r.message; part.maxrss_kb = r.maxrss_kb; part.kv = values;
+    return part;
+  }
+
   Options opt_;
   Raw_csv raw_;
   std::vector<Summary> results_;
+  std::vector<Function_summary> function_results_;
+  std::vector<Frames_summary> frame_results_;
   std::map<std::string, std::size_t> vtk_stopped_at_;
 };
 
@@ -972,22 +1272,9 @@ const Summary* find_result(const std::vector<Summary>& rs, const std::string& se
 
 std::string ratio(double a, double b) { return (std::isnan(a) || std::isnan(b) || b <= 0) ? "–" : fmt(a / b, 3); }
 
-void write_table(const std::vector<Summary>& rs, const Options& opt, const std::string& path, const std::string& env,
-                 const std::string& revision, double wall)
+// The targets and the tables of the scaling series and the real meshes.
+void write_graph_sections(std::ostream& out, const std::vector<Summary>& rs, const Options& opt)
 {
-  std::ofstream out(path);
-  out << "# Reeb graph benchmark results\n\n";
-  out << "Generated by `benchmark/Reeb_graph/run_benchmark.sh" << (opt.quick ? " --quick" : "") << "` ("
-      << "library revision " << revision << "), on " << env << "; the run took " << fmt(wall) << " s.\n\n";
-  out << "Times are medians over the repeats (each repeat in its own forked process), in milliseconds. "
-         "*ours* = `Reeb_graph_builder` construction (setup: validation and private copy of the mesh) "
-         "+ its call = what `compute_reeb_graph` does; *cc* = one `PMP::connected_components` on the input mesh; "
-         "*incr* = the paper's incremental variant (our steps without *patches*, plus max(s,1) connected-components "
-         "passes over the cut mesh; `~` = extrapolated from the passes done in "
-      << fmt(opt.incremental_budget) << " s); *vtk* = `vtkReebGraph::Build`, stopped past " << fmt(opt.vtk_budget)
-      << " s. Memory = peak resident set above the loaded mesh (VmHWM − VmRSS after `malloc_trim`, in the child), "
-         "per input vertex. s = saddle vertices of f, L = edges crossed by the critical contours.\n\n";
-
   // Targets.
   out << "## Targets\n\n| target | measured (wall-clock medians; CPU-time medians) | verdict |\n|---|---|---|\n";
   auto ours_total = [](const Summary& c) { return c.ours_status == "ok" ? c.ours.at("seconds") : std::nan(""); };
@@ -1131,6 +1418,108 @@ void write_table(const std::vector<Summary>& rs, const Options& opt, const std::
   section("real", "Shared real meshes");
   out << "Noise amplitudes (noisy f = smooth + A · mean edge length · uniform[-1,1] per vertex, A calibrated per mesh "
          "for s ≈ n/10) and every single run are in `raw.csv`.\n";
+}
+
+void write_function_section(std::ostream& out, const std::vector<Function_summary>& fs, const Options& opt)
+{
+  if(fs.empty()) return;
+  out << "## Scalar functions of the package, and compute_reeb_graph on their result\n\n"
+         "Each function through its public call, then `compute_reeb_graph` (builder construction + call, as *ours* "
+         "above) on the values it wrote, both in the same forked child; medians over the repeats (*runs*), in "
+         "milliseconds, wall (CPU). *fn / rg* = function time / Reeb graph time: above 1 the function dominates. "
+         "Memory = peak above the loaded mesh during the function, per vertex. s = saddle vertices of the function "
+         "(the benchmark's own link count). Geodesic: `compute_geodesic_distance_function` from one source, the "
+         "lowest vertex along (0.3, 0.5, 0.81). Harmonic: `compute_harmonic_function_between_far_vertices` (the "
+         "two Dijkstra sweeps that pick the pair are in its time; mean-value weights are not symmetric: sparse LU, "
+         "the others LDLT). Eigenfunction: `compute_laplacian_eigenfunction(k = 1)` (Spectra shift-invert Lanczos "
+         "on one sparse LDLT of L − σB; 3 eigenpairs). Each function run is stopped past "
+      << fmt(opt.function_budget) << " s (plus the Reeb graph's budget) or "
+      << fmt(opt.mem_limit_gb) << " GB of address space above the parent.\n\n";
+  out << "| mesh | n | function | runs | **function** | function cpu | function B/vertex | **compute_reeb_graph** "
+         "| rg cpu | fn / rg | s | nodes/arcs | loops | L | load | chosen / reported |\n"
+         "|---|--:|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|---|\n";
+  for(const Function_summary& c : fs) {
+    auto m = [&](const char* k) { auto it = c.median.find(k); return it == c.median.end() ? std::nan("") : it->second; };
+    auto g = [&](const char* k) { auto it = c.graph.find(k); return it == c.graph.end() ? std::string("–") : it->second; };
+    out << "| " << c.mesh << " | " << c.n << " | " << c.description << " | " << c.runs << " | ";
+    if(c.status != "ok") {
+      out << c.status << ": " << c.message << " | | | | | | | | | | " << fmt(c.load, 2) << " | |\n";
+      continue;
+    }
+    out << "**" << fmt_ms(m("fn_seconds")) << "** | " << fmt_ms(m("fn_cpu")) << " | "
+        << fmt(m("fn_peak_kb") * 1024 / double(c.n)) << " | ";
+    if(c.rg_status == "ok")
+      out << "**" << fmt_ms(m("seconds")) << "** | " << fmt_ms(m("cpu")) << " | " << ratio(m("fn_seconds"), m("seconds"))
+          << " (" << ratio(m("fn_cpu"), m("cpu")) << ") | ";
+    else
+      out << c.rg_status << ": " << c.rg_message << " | | | ";
+    out << g("s") << " | " << g("nodes") << "/" << g("arcs") << " | " << g("loops") << " | " << g("L") << " | "
+        << fmt(c.load, 2) << " | " << c.info << " |\n";
+  }
+  // Which dominates, per mesh, over the functions that solve a system (all but the height).
+  std::set<std::string> meshes;
+  for(const Function_summary& c : fs) meshes.insert(c.mesh);
+  out << "\n";
+  for(const std::string& mesh : meshes) {
+    std::vector<double> r;
+    for(const Function_summary& c : fs)
+      if(c.mesh == mesh && c.label != "height" && c.status == "ok" && c.rg_status == "ok")
+        r.push_back(c.median.at("fn_seconds") / c.median.at("seconds"));
+    if(r.empty()) continue;
+    std::sort(r.begin(), r.end());
+    out << "- " << mesh << ": the " << r.size() << " functions other than the height take " << fmt(r.front()) << "× to "
+        << fmt(r.back()) << "× the time of compute_reeb_graph on their result (wall).\n";
+  }
+  out << "\n";
+}
+
+void write_frames_section(std::ostream& out, const std::vector<Frames_summary>& fr)
+{
+  if(fr.empty()) return;
+  out << "## Time-varying function: one Reeb_graph_builder for all frames vs compute_reeb_graph per frame\n\n"
+         "Frame k is the height along (0.3, 0.5, 0.81) turned by 2k degrees about the z axis "
+         "(`compute_height_function`, not timed). In one forked child per mesh, every frame is given to a fresh "
+         "`compute_reeb_graph(mesh, f, rg)` and to `builder(f, rg)` of one `Reeb_graph_builder<Mesh>` constructed "
+         "before frame 0 (*setup*, once), in alternating order; both reuse their output graph. Medians over the "
+         "frames, in milliseconds; *same graphs* = frames where both gave the same nodes and arcs. Goal (issue 4): "
+         "the builder at least 1.5× less per frame.\n\n";
+  out << "| mesh | n | frames | setup (once) | builder / frame | builder cpu | fresh / frame | fresh cpu "
+         "| **fresh / builder** (cpu) | builder incl. setup, mean / frame | same graphs | nodes | load | goal ≥ 1.5× |\n"
+         "|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|---|\n";
+  for(const Frames_summary& c : fr) {
+    out << "| " << c.mesh << " | " << c.n << " | " << c.frames << " | ";
+    if(c.status != "ok") { out << c.status << ": " << c.message << " | | | | | | | | | " << fmt(c.load, 2) << " | |\n"; continue; }
+    const double r = c.fresh / c.builder, rc = c.fresh_cpu / c.builder_cpu;
+    out << fmt_ms(c.setup) << " | " << fmt_ms(c.builder) << " | " << fmt_ms(c.builder_cpu) << " | " << fmt_ms(c.fresh)
+        << " | " << fmt_ms(c.fresh_cpu) << " | **" << fmt(r) << "×** (" << fmt(rc) << "×) | " << fmt_ms(c.builder_with_setup)
+        << " | " << c.same_graphs << "/" << c.frames << " | " << c.nodes_min
+        << (c.nodes_max != c.nodes_min ? "–" + std::to_string(c.nodes_max) : std::string()) << " | " << fmt(c.load, 2)
+        << " | " << (r >= 1.5 && rc >= 1.5 ? "met" : r >= 1.5 || rc >= 1.5 ? (rc >= 1.5 ? "met on CPU time only" : "met on wall time only") : "NOT met")
+        << " |\n";
+  }
+  out << "\n";
+}
+
+void write_table(const std::vector<Summary>& rs, const std::vector<Function_summary>& fs,
+                 const std::vector<Frames_summary>& fr, const Options& opt, const std::string& path,
+                 const std::string& env, const std::string& revision, double wall)
+{
+  std::ofstream out(path);
+  out << "# Reeb graph benchmark results\n\n";
+  out << "Generated by `benchmark/Reeb_graph/run_benchmark.sh" << (opt.quick ? " --quick" : "") << "` ("
+      << "library revision " << revision << "), on " << env << "; the run took " << fmt(wall) << " s.\n\n";
+  out << "Times are medians over the repeats (each repeat in its own forked process), in milliseconds. "
+         "*ours* = `Reeb_graph_builder` construction (setup: validation and private copy of the mesh) "
+         "+ its call = what `compute_reeb_graph` does; *cc* = one `PMP::connected_components` on the input mesh; "
+         "*incr* = the paper's incremental variant (our steps without *patches*, plus max(s,1) connected-components "
+         "passes over the cut mesh; `~` = extrapolated from the passes done in "
+      << fmt(opt.incremental_budget) << " s); *vtk* = `vtkReebGraph::Build`, stopped past " << fmt(opt.vtk_budget)
+      << " s. Memory = peak resident set above the loaded mesh (VmHWM − VmRSS after `malloc_trim`, in the child), "
+         "per input vertex. s = saddle vertices of f, L = edges crossed by the critical contours.\n\n";
+
+  if(!rs.empty()) write_graph_sections(out, rs, opt);
+  write_function_section(out, fs, opt);
+  write_frames_section(out, fr);
 }
 
 // --- SVG --------------------------------------------------------------------------------
@@ -1407,68 +1796,9 @@ int run_profile(const Options& o)
   return 0;
 }
 
-std::string library_revision()
+// The section "graph": the torus series, the s-series, the Loop series and the real meshes.
+void run_graph_series(Benchmark& bench, const Options& opt)
 {
-#ifdef REEB_GRAPH_REVISION
-  return REEB_GRAPH_REVISION;
-#else
-  const char* r = std::getenv("REEB_GRAPH_REVISION");
-  return r ? r : "unknown";
-#endif
-}
-
-} // namespace
-
-int main(int argc, char** argv)
-{
-  Options opt;
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if(i + 1 >= argc) { std::cerr << a << " needs a value\n"; std::exit(2); }
-      return argv[++i];
-    };
-    if(a == "--quick") opt.quick = true;
-    else if(a == "--out") opt.out_dir = value();
-    else if(a == "--data") opt.data_dir = value();
-    else if(a == "--no-vtk") opt.vtk = false;
-    else if(a == "--only") opt.only = value();
-    else if(a == "--max-n") opt.max_n = std::size_t(std::atof(value().c_str()));
-    else if(a == "--vtk-budget") opt.vtk_budget = std::atof(value().c_str());
-    else if(a == "--incremental-budget") opt.incremental_budget = std::atof(value().c_str());
-    else if(a == "--mem-limit-gb") opt.mem_limit_gb = std::atof(value().c_str());
-    else if(a == "--max-L") opt.max_L = std::size_t(std::atof(value().c_str()));
-    else if(a == "--profile") opt.profile = value();
-    else if(a == "--function") opt.profile_function = value();
-    else if(a == "--repeat") opt.profile_repeat = std::atoi(value().c_str());
-    else if(a == "--profile-cc") opt.profile_cc = true;
-    else {
-      std::cerr << "usage: " << argv[0]
-                << " [--quick] [--out DIR] [--data DIR] [--no-vtk] [--only SUBSTRING] [--max-n N] [--vtk-budget S]"
-                   " [--incremental-budget S] [--mem-limit-gb G] [--max-L L]\n       "
-                << argv[0] << " --profile torus:N|loop:NAME:LEVELS|FILE [--function smooth|noisy] [--repeat K]\n";
-      return 2;
-    }
-  }
-  if(!opt.profile.empty()) return run_profile(opt);
-  if(opt.quick) {
-    opt.vtk_budget = 8;
-    opt.vtk_budget_real = 8;
-    opt.vtk_max_n = 12000;
-    opt.vtk_repeat_limit = 1;
-    opt.incremental_budget = 3;
-    opt.max_L = 1000000;
-  }
-  fs::create_directories(opt.out_dir);
-  const std::string env = run_environment();
-  std::cout << "Reeb graph benchmark" << (opt.quick ? " (quick)" : "") << " on " << env << std::endl;
-#ifndef REEB_GRAPH_BENCHMARK_HAS_VTK
-  opt.vtk = false;
-  std::cout << "built without VTK: no vtkReebGraph comparison" << std::endl;
-#endif
-  const double start = now_seconds();
-  Benchmark bench(opt);
-
   for(std::size_t n : torus_sizes(opt)) {
     if(opt.max_n && n > opt.max_n) continue;
     Mesh m = make_torus(n);
@@ -1513,10 +1843,150 @@ int main(int argc, char** argv)
     if(!load_mesh(file, m, why)) { std::cout << "[real] " << name << ": skipped (" << why << ")" << std::endl; continue; }
     bench.run_mesh("real", name, m);
   }
+}
+
+// The meshes of the sections "functions" and "frames", made on demand (after the filter on
+// their name).
+struct Named_mesh
+{
+  std::string name;
+  std::function<bool(Mesh&, std::string& why)> make;
+};
+
+Named_mesh shared_mesh(const Options& o, const std::string& stem)
+{
+  const std::string file = (fs::path(o.data_dir) / (stem + ".off")).string();
+  return {stem, [file](Mesh& m, std::string& why) { return load_mesh(file, m, why); }};
+}
+
+Named_mesh generated_torus(std::size_t n)
+{
+  return {"torus-" + fmt_n(n), [n](Mesh& m, std::string&) { m = make_torus(n); return true; }};
+}
+
+// The examples' genus-2 surface (3.2k vertices) after one Loop step: 12.8k vertices.
+Named_mesh subdivided_genus2(const Options& o)
+{
+  const std::string file = o.bundled_mesh;
+  return {"genus2-loop1", [file](Mesh& m, std::string& why) {
+            if(!load_mesh(file, m, why)) return false;
+            loop_subdivide_once(m);
+            return true;
+          }};
+}
+
+// The largest shared mesh and a generated one of about 1M vertices (quick: 12.8k and 100k).
+std::vector<Named_mesh> function_meshes(const Options& o)
+{
+  if(o.quick) return {subdivided_genus2(o), generated_torus(100000)};
+  return {shared_mesh(o, "igea"), generated_torus(1000000)};
+}
+
+std::vector<Named_mesh> frame_meshes(const Options& o)
+{
+  std::vector<Named_mesh> meshes = {subdivided_genus2(o), shared_mesh(o, "igea")};
+  if(!o.quick) meshes.push_back(generated_torus(1000000));
+  return meshes;
+}
+
+void run_on(Benchmark& bench, const Named_mesh& nm, void (Benchmark::*run)(const std::string&, Mesh&))
+{
+  if(!bench.wanted(nm.name)) return;
+  Mesh m;
+  std::string why;
+  if(!nm.make(m, why)) { std::cout << nm.name << ": skipped (" << why << ")" << std::endl; return; }
+  (bench.*run)(nm.name, m);
+}
+
+std::set<std::string> parse_sections(const std::string& list)
+{
+  std::set<std::string> sections;
+  std::istringstream in(list);
+  std::string s;
+  while(std::getline(in, s, ','))
+    if(s == "graph" || s == "functions" || s == "frames") sections.insert(s);
+    else { std::cerr << "unknown section " << s << " (graph, functions, frames)\n"; std::exit(2); }
+  return sections;
+}
+
+std::string library_revision()
+{
+#ifdef REEB_GRAPH_REVISION
+  return REEB_GRAPH_REVISION;
+#else
+  const char* r = std::getenv("REEB_GRAPH_REVISION");
+  return r ? r : "unknown";
+#endif
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  Options opt;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if(i + 1 >= argc) { std::cerr << a << " needs a value\n"; std::exit(2); }
+      return argv[++i];
+    };
+    if(a == "--quick") opt.quick = true;
+    else if(a == "--out") opt.out_dir = value();
+    else if(a == "--data") opt.data_dir = value();
+    else if(a == "--no-vtk") opt.vtk = false;
+    else if(a == "--only") opt.only = value();
+    else if(a == "--max-n") opt.max_n = std::size_t(std::atof(value().c_str()));
+    else if(a == "--vtk-budget") opt.vtk_budget = std::atof(value().c_str());
+    else if(a == "--incremental-budget") opt.incremental_budget = std::atof(value().c_str());
+    else if(a == "--mem-limit-gb") opt.mem_limit_gb = std::atof(value().c_str());
+    else if(a == "--max-L") opt.max_L = std::size_t(std::atof(value().c_str()));
+    else if(a == "--profile") opt.profile = value();
+    else if(a == "--function") opt.profile_function = value();
+    else if(a == "--repeat") opt.profile_repeat = std::atoi(value().c_str());
+    else if(a == "--profile-cc") opt.profile_cc = true;
+    else if(a == "--sections") opt.sections = parse_sections(value());
+    else if(a == "--function-budget") opt.function_budget = std::atof(value().c_str());
+    else if(a == "--frames") opt.frames = std::max(1, std::atoi(value().c_str()));
+    else {
+      std::cerr << "usage: " << argv[0]
+                << " [--quick] [--out DIR] [--data DIR] [--no-vtk] [--only SUBSTRING] [--max-n N] [--vtk-budget S]"
+                   " [--incremental-budget S] [--mem-limit-gb G] [--max-L L]\n"
+                   "         [--sections graph,functions,frames] [--function-budget S] [--frames K]\n       "
+                << argv[0] << " --profile torus:N|loop:NAME:LEVELS|FILE [--function smooth|noisy] [--repeat K]\n";
+      return 2;
+    }
+  }
+  if(!opt.profile.empty()) return run_profile(opt);
+  if(opt.quick) {
+    opt.vtk_budget = 8;
+    opt.vtk_budget_real = 8;
+    opt.vtk_max_n = 12000;
+    opt.vtk_repeat_limit = 1;
+    opt.incremental_budget = 3;
+    opt.max_L = 1000000;
+    opt.function_budget = 60;
+    opt.frames = 8;
+  }
+  fs::create_directories(opt.out_dir);
+  const std::string env = run_environment();
+  std::cout << "Reeb graph benchmark" << (opt.quick ? " (quick)" : "") << " on " << env << std::endl;
+#ifndef REEB_GRAPH_BENCHMARK_HAS_VTK
+  opt.vtk = false;
+  std::cout << "built without VTK: no vtkReebGraph comparison" << std::endl;
+#endif
+  const double start = now_seconds();
+  Benchmark bench(opt);
+
+  if(opt.sections.count("graph")) run_graph_series(bench, opt);
+  if(opt.sections.count("functions"))
+    for(const Named_mesh& nm : function_meshes(opt)) run_on(bench, nm, &Benchmark::run_functions);
+  if(opt.sections.count("frames"))
+    for(const Named_mesh& nm : frame_meshes(opt)) run_on(bench, nm, &Benchmark::run_frames);
 
   const double wall = now_seconds() - start;
-  write_table(bench.results(), opt, (fs::path(opt.out_dir) / "table.md").string(), run_environment(), library_revision(), wall);
-  write_svg(bench.results(), opt, (fs::path(opt.out_dir) / "scaling.svg").string());
+  write_table(bench.results(), bench.function_results(), bench.frame_results(), opt,
+              (fs::path(opt.out_dir) / "table.md").string(), run_environment(), library_revision(), wall);
+  if(!bench.results().empty()) write_svg(bench.results(), opt, (fs::path(opt.out_dir) / "scaling.svg").string());
   std::cout << "wrote " << opt.out_dir << "/{table.md,scaling.svg,raw.csv} in " << fmt(wall) << " s" << std::endl;
   return 0;
 }
