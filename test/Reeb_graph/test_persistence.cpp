@@ -5,6 +5,7 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Reeb_graph.h>
 #include <CGAL/Reeb_graph/Reeb_graph_persistence.h>
+#include <CGAL/Reeb_graph/function_simplification.h>
 
 #include "test_harness.h"
 #include "test_meshes.h"
@@ -520,6 +521,104 @@ TEST_CASE("persistence: a noisy function simplifies back to the graph of the smo
     }
   }
   std::cout << "  recovered " << recovered << " / " << total << "\n";
+}
+
+// The pruning before contouring: simplify f, then compute the graph of the result.
+std::vector<double> simplified(Mesh& m, const std::vector<double>& values, double eps, CGAL::Scalar_function_simplification& what)
+{
+  auto f = m.add_property_map<vertex_descriptor, double>("v:test_f", 0.).first;
+  auto g = m.add_property_map<vertex_descriptor, double>("v:test_g", 0.).first;
+  for(vertex_descriptor v : vertices(m)) f[v] = values[std::size_t(v)];
+  what = CGAL::simplify_scalar_function(m, f, g, eps);
+  std::vector<double> out(values.size());
+  for(vertex_descriptor v : vertices(m)) { out[std::size_t(v)] = g[v]; CHECK(f[v] == values[std::size_t(v)]); }
+  m.remove_property_map(f);
+  m.remove_property_map(g);
+  return out;
+}
+
+TEST_CASE("pre-pruning: the simplified noisy function has the graph of the smooth one, at a fraction of the cost")
+{
+  std::size_t recovered = 0, total = 0;
+  for(Case& c : cases()) {
+    Graph smooth;
+    compute(c.mesh, c.smooth, smooth, nullptr);
+    for(unsigned seed : {1u, 2u, 3u}) {
+      ++total;
+      const std::vector<double> f = noisy(c.mesh, c.smooth, c.noise, seed);
+      const double eps = c.epsilon * range_of(f);
+      CGAL::Scalar_function_simplification what;
+      const auto t0 = std::chrono::steady_clock::now();
+      const std::vector<double> g = simplified(c.mesh, f, eps, what);
+      const auto t1 = std::chrono::steady_clock::now();
+      Graph rg, noisy_graph;
+      compute(c.mesh, g, rg, nullptr);
+      const auto t2 = std::chrono::steady_clock::now();
+      compute(c.mesh, f, noisy_graph, nullptr);
+      const auto t3 = std::chrono::steady_clock::now();
+      check_graph(rg, c.name + " (pre-pruned)");
+      const bool ok = counts(rg) == counts(smooth);
+      if(!ok) std::cerr << c.name << " seed " << seed << ": " << counts(rg) << ", smooth " << counts(smooth) << "\n";
+      CHECK(ok);
+      recovered += ok;
+      // Only extrema are removed: the noisy graph simplified afterwards has the same shape.
+      Graph after = noisy_graph;
+      CGAL::simplify_reeb_graph(after, eps);
+      CHECK_EQUAL(counts(rg), counts(after));
+      CHECK_EQUAL(what.minima_removed + counts(rg).minima, counts(noisy_graph).minima);
+      CHECK_EQUAL(what.maxima_removed + counts(rg).maxima, counts(noisy_graph).maxima);
+      // Values change only where extrema were removed, and stay close to f.
+      std::size_t changed = 0;
+      double largest = 0;
+      for(std::size_t i = 0; i < f.size(); ++i)
+        if(g[i] != f[i]) { ++changed; largest = std::max(largest, std::abs(g[i] - f[i])); }
+      CHECK(largest <= eps);
+      auto ms = [](auto a, auto b) { return 1e3 * std::chrono::duration<double>(b - a).count(); };
+      std::cout << "  " << c.name << " seed " << seed << ": removed " << what.minima_removed << " minima, "
+                << what.maxima_removed << " maxima in " << what.passes << " passes, " << changed << " of " << f.size()
+                << " values changed (at most " << largest / range_of(f) * 100 << "% of the range); simplify "
+                << ms(t0, t1) << " ms + graph " << ms(t1, t2) << " ms, vs the noisy graph " << ms(t2, t3) << " ms\n";
+    }
+  }
+  std::cout << "  recovered " << recovered << " / " << total << "\n";
+}
+
+TEST_CASE("pre-pruning: threshold 0 and ties change nothing, the same map in and out works, bad input is refused")
+{
+  Case c = cases()[3];
+  CGAL::Scalar_function_simplification what;
+  const std::vector<double> f = noisy(c.mesh, c.smooth, c.noise, 4);
+  CHECK(simplified(c.mesh, f, 0, what) == f);
+  CHECK_EQUAL(what.minima_removed + what.maxima_removed + what.passes, 0u);
+  // A quantized function: many ties, broken by index as in the Reeb graph.
+  std::vector<double> q(f.size());
+  for(std::size_t i = 0; i < f.size(); ++i) q[i] = std::round(f[i] * 20) / 20;
+  CHECK(simplified(c.mesh, q, 0, what) == q);
+  const std::vector<double> qs = simplified(c.mesh, q, c.epsilon * range_of(q), what);
+  Graph rg, smooth;
+  compute(c.mesh, qs, rg, nullptr);
+  compute(c.mesh, c.smooth, smooth, nullptr);
+  check_graph(rg, "quantized, pre-pruned");
+  CHECK(CGAL::number_of_loops(rg) == 2);
+  CHECK(simplified(c.mesh, qs, c.epsilon * range_of(q), what) == qs);   // nothing left to remove
+  CHECK_EQUAL(what.minima_removed + what.maxima_removed, 0u);
+  // In place: the input map is the output map.
+  auto h = c.mesh.add_property_map<vertex_descriptor, double>("v:test_h", 0.).first;
+  for(vertex_descriptor v : vertices(c.mesh)) h[v] = q[std::size_t(v)];
+  CGAL::simplify_scalar_function(c.mesh, h, h, c.epsilon * range_of(q));
+  bool same = true;
+  for(vertex_descriptor v : vertices(c.mesh)) same = same && h[v] == qs[std::size_t(v)];
+  CHECK(same);
+  auto refused = [](auto call, const std::string& words) {
+    try { call(); } catch(const CGAL::Reeb_graph_error& e) { return std::string(e.what()).find(words) != std::string::npos; }
+    return false;
+  };
+  CHECK(refused([&] { CGAL::simplify_scalar_function(c.mesh, h, h, -1.0); }, "threshold must be a finite non-negative"));
+  h[*vertices(c.mesh).begin()] = std::nan("");
+  CHECK(refused([&] { CGAL::simplify_scalar_function(c.mesh, h, h, 1.0); }, "not finite at vertex 0"));
+  Mesh empty;
+  auto e = empty.add_property_map<vertex_descriptor, double>("v:e", 0.).first;
+  CHECK(refused([&] { CGAL::simplify_scalar_function(empty, e, e, 1.0); }, "the mesh is empty"));
 }
 
 TEST_CASE("persistence: epsilon = 0 (or below every persistence) changes nothing")

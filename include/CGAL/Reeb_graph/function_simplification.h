@@ -1,0 +1,237 @@
+// Copyright (c) 2026 The Reeb_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Scalar functions for Reeb graphs: removal of the extrema of low persistence before the graph
+// is computed (the paper's pruning of clustered saddles before their processing, section 4.2).
+
+#ifndef CGAL_REEB_GRAPH_FUNCTION_SIMPLIFICATION_H
+#define CGAL_REEB_GRAPH_FUNCTION_SIMPLIFICATION_H
+
+#include <CGAL/Reeb_graph/height_function.h>
+#include <CGAL/Reeb_graph_traits.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+
+/// \ingroup PkgReebGraphRef
+/// What `simplify_scalar_function()` removed.
+struct Scalar_function_simplification
+{
+  std::size_t minima_removed = 0;   ///< minima whose persistence is below the threshold
+  std::size_t maxima_removed = 0;   ///< maxima whose persistence is below the threshold
+  std::size_t passes = 0;           ///< flooding passes (0 when nothing was removed)
+};
+
+namespace Reeb_graph_functions_internal {
+
+// The sweep order of one kind of extremum: the vertex order (simulation of simplicity) for
+// minima, its reverse for maxima.
+template <class Less>
+struct Sweep_order
+{
+  const std::vector<double>& f;
+  Less less;
+  bool upward;
+  bool operator()(std::size_t a, std::size_t b) const { return entries({f[a], a}, {f[b], b}); }
+  bool entries(const std::pair<double, std::size_t>& a, const std::pair<double, std::size_t>& b) const
+  { return upward ? less(a.first, a.second, b.first, b.second) : less(b.first, b.second, a.first, a.second); }
+};
+
+// The extrema that are first in the sweep among their neighbours whose persistence (elder
+// rule: the younger of two merging components dies) reaches `threshold`; the oldest extremum
+// of each connected component lives forever. Returns the number of extrema left out.
+template <class Order>
+std::size_t persistent_extrema(const Vertex_adjacency& adj, const Order& before, double threshold,
+                               std::vector<char>& keep)
+{
+  const std::size_t n = adj.size(), none = (std::numeric_limits<std::size_t>::max)();
+  std::vector<std::size_t> sweep(n), parent(n), oldest(n, none);
+  std::iota(sweep.begin(), sweep.end(), std::size_t(0));
+  std::sort(sweep.begin(), sweep.end(), before);
+  std::vector<char> swept(n, 0);
+  auto find = [&parent](std::size_t i) {
+    while(parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  keep.assign(n, 0);
+  std::size_t removed = 0;
+  for(std::size_t v : sweep) {
+    parent[v] = v;
+    swept[v] = 1;
+    bool extremum = true;
+    for(std::size_t k = adj.offset[v]; k < adj.offset[v + 1]; ++k) extremum = extremum && !swept[adj.neighbour[k]];
+    if(extremum) { oldest[v] = v; keep[v] = 1; continue; }
+    for(std::size_t k = adj.offset[v]; k < adj.offset[v + 1]; ++k) {
+      const std::size_t u = adj.neighbour[k];
+      if(!swept[u] || u == v) continue;
+      const std::size_t a = find(u), b = find(v);
+      if(a == b) continue;
+      if(oldest[b] != none) {   // two extrema meet at v: the younger one dies
+        const std::size_t younger = before(oldest[a], oldest[b]) ? oldest[b] : oldest[a];
+        if(std::abs(before.f[v] - before.f[younger]) < threshold) { keep[younger] = 0; ++removed; }
+        oldest[a] = younger == oldest[a] ? oldest[b] : oldest[a];
+      }
+      parent[b] = a;
+    }
+  }
+  return removed;
+}
+
+// One flooding pass from the kept extrema in the sweep order: every other vertex is reached
+// from one visited before it, so it is no extremum of this kind. Values are changed only where
+// a vertex comes before the last visited one: it then gets the next double after it.
+template <class Order>
+void flood(const Vertex_adjacency& adj, const std::vector<char>& keep, std::vector<double>& g, const Order& before)
+{
+  const std::size_t n = adj.size(), none = (std::numeric_limits<std::size_t>::max)();
+  // Entries carry the value they were pushed with: a visited vertex may change value while
+  // other entries of it wait in the queue.
+  typedef std::pair<double, std::size_t> Entry;
+  auto later = [&before](const Entry& a, const Entry& b) { return before.entries(b, a); };
+  std::priority_queue<Entry, std::vector<Entry>, decltype(later)> front(later);
+  std::vector<char> visited(n, 0);
+  for(std::size_t i = 0; i < n; ++i) if(keep[i]) front.push(Entry(g[i], i));
+  const double towards = before.upward ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+  std::size_t last = none;
+  while(!front.empty()) {
+    const std::size_t v = front.top().second;
+    front.pop();
+    if(visited[v]) continue;
+    visited[v] = 1;
+    if(last != none && !before(last, v)) g[v] = std::nextafter(g[last], towards);
+    last = v;
+    for(std::size_t k = adj.offset[v]; k < adj.offset[v + 1]; ++k) {
+      const std::size_t u = adj.neighbour[k];
+      if(!visited[u]) front.push(Entry(g[u], u));
+    }
+  }
+}
+
+// Whether the extrema of this kind of `g` are exactly the kept ones.
+template <class Order>
+bool only_kept_extrema(const Vertex_adjacency& adj, const std::vector<char>& keep, const Order& before)
+{
+  for(std::size_t v = 0; v < adj.size(); ++v) {
+    bool extremum = true;
+    for(std::size_t k = adj.offset[v]; k < adj.offset[v + 1]; ++k)
+      extremum = extremum && (adj.neighbour[k] == v || before(v, adj.neighbour[k]));
+    if(extremum != bool(keep[v])) return false;
+  }
+  return true;
+}
+
+} // namespace Reeb_graph_functions_internal
+
+/*!
+\ingroup PkgReebGraphRef
+
+\brief fills `simplified` with a function close to `f` whose minima and maxima are those of
+`f` of persistence at least `persistence_threshold`: the paper's pruning of clustered saddles
+before contouring (section 4.2), so that only the saddles of the remaining features are
+contoured.
+
+The persistence of a minimum is the difference between its value and the value at which its
+component of the sublevel sets merges into that of an older (lower) minimum; the lowest minimum
+of each connected component is kept; likewise for maxima and superlevel sets. The other extrema
+are removed by flooding (Tierny and Pascucci, 2012): a sweep from the kept minima raises the
+values of each removed basin just above the level where the sweep enters it, a sweep from the
+kept maxima lowers the removed peaks, and the two alternate until only the kept extrema are
+left. Values outside the removed basins and peaks are unchanged; changed values exceed the
+original range by a few units in the last place at most. The saddles that paired with the
+removed extrema disappear with them; loops of the Reeb graph (saddle-saddle pairs) are kept.
+The order of the vertices is that of the Reeb graph (`Traits::Less_in_vertex_order`), so ties
+in `f` are broken by vertex index here too.
+
+`compute_reeb_graph()` on `simplified` costs what the remaining saddles cost, which makes
+noisy functions cheap; simplifying the graph afterwards (`simplify_reeb_graph()`) gives a
+graph of the same shape but pays for contouring every saddle first.
+
+\tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+\tparam VertexScalarMap a model of `ReadablePropertyMap` from the vertices to a number type
+        convertible to `double`
+\tparam VertexValueMap a model of `WritablePropertyMap` from the vertices to `double`; it may
+        be the same map as `f`
+\tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+
+\param tm the triangle mesh
+\param f the function to simplify
+\param simplified the property map that receives the simplified function
+\param persistence_threshold extrema of persistence below it are removed; 0 keeps them all
+\param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
+
+\cgalNamedParamsBegin
+  \cgalParamNBegin{vertex_index_map}
+    \cgalParamDescription{a property map associating to each vertex of `tm` a unique index between `0` and `num_vertices(tm) - 1`}
+    \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+                   as key type and `std::size_t` as value type}
+    \cgalParamDefault{an automatically indexed internal map}
+    \cgalParamExtra{it breaks ties in `f`, as in `compute_reeb_graph()`}
+  \cgalParamNEnd
+  \cgalParamNBegin{geom_traits}
+    \cgalParamDescription{an instance of a model of `ReebGraphTraits`, for its vertex order}
+    \cgalParamDefault{`Default_reeb_graph_traits<TriangleMesh>::%type()`}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
+
+\returns the number of minima and maxima removed and of flooding passes
+\throws Reeb_graph_error if the mesh is empty, `f` is not finite at a vertex, or the threshold
+        is negative or not finite
+*/
+template <class TriangleMesh, class VertexScalarMap, class VertexValueMap,
+          class NamedParameters = parameters::Default_named_parameters>
+Scalar_function_simplification
+simplify_scalar_function(const TriangleMesh& tm, VertexScalarMap f, VertexValueMap simplified,
+                         double persistence_threshold, const NamedParameters& np = parameters::default_values())
+{
+  namespace RF = Reeb_graph_functions_internal;
+  typedef typename internal_np::Lookup_named_param_def<internal_np::geom_traits_t, NamedParameters,
+                                                       typename Default_reeb_graph_traits<TriangleMesh>::type>::type Traits;
+  const char* fn = "simplify_scalar_function";
+  if(!(persistence_threshold >= 0) || !std::isfinite(persistence_threshold))
+    RF::fail(fn, "the persistence threshold must be a finite non-negative number");
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const auto by_index = RF::vertices_by_index(tm, vim, fn);
+  const std::size_t n = by_index.size();
+  std::vector<double> g(n);
+  for(std::size_t i = 0; i < n; ++i) {
+    g[i] = CGAL::to_double(get(f, by_index[i]));
+    if(!std::isfinite(g[i])) {
+      std::ostringstream os;
+      os << "the scalar function is not finite at vertex " << i;
+      RF::fail(fn, os.str());
+    }
+  }
+  const RF::Vertex_adjacency adj = RF::vertex_adjacency(tm, vim, n);
+  const Traits traits = parameters::choose_parameter<Traits>(parameters::get_parameter(np, internal_np::geom_traits));
+  const auto less = traits.less_in_vertex_order_object();
+  const RF::Sweep_order<decltype(less)> up{g, less, true}, down{g, less, false};
+  Scalar_function_simplification result;
+  std::vector<char> keep_min, keep_max;
+  result.minima_removed = RF::persistent_extrema(adj, up, persistence_threshold, keep_min);
+  result.maxima_removed = RF::persistent_extrema(adj, down, persistence_threshold, keep_max);
+  // Each pass leaves only kept extrema of its kind but may create extrema of the other kind
+  // (a flooded basin's last vertex can become a peak); a few alternations remove them.
+  const std::size_t max_passes = 100;
+  while((result.minima_removed + result.maxima_removed) > 0 &&
+        !(RF::only_kept_extrema(adj, keep_min, up) && RF::only_kept_extrema(adj, keep_max, down))) {
+    if(result.passes == max_passes) RF::fail(fn, "the flooding did not converge");
+    RF::flood(adj, keep_min, g, up);
+    RF::flood(adj, keep_max, g, down);
+    result.passes += 2;
+  }
+  for(std::size_t i = 0; i < n; ++i) put(simplified, by_index[i], g[i]);
+  return result;
+}
+
+} // namespace CGAL
+
+#endif
