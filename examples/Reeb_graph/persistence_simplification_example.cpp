@@ -2,12 +2,16 @@
 // small branches; its persistence pairs separate them from the real features, and
 // simplify_reeb_graph() removes them, giving back the graph of the smooth function
 // (one minimum, two saddles, one maximum, one loop) and a segmentation with one patch per arc.
+// simplify_scalar_function() prunes before contouring instead: it removes the small extrema
+// from the function, so that only the saddles of the real features are contoured.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Reeb_graph.h>
 #include <CGAL/Reeb_graph/Reeb_graph_persistence.h>
+#include <CGAL/Reeb_graph/function_simplification.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -64,7 +68,9 @@ int main()
 
   CGAL::Reeb_graph<Mesh> rg;
   CGAL::Reeb_graph_segmentation<Point> segmentation;
+  auto t0 = std::chrono::steady_clock::now();
   CGAL::compute_reeb_graph(mesh, f, rg, CGAL::parameters::segmentation(&segmentation));
+  const double noisy_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   print_graph("noisy function", rg);
 
   // Persistence pairs, sorted by persistence: many small ones, a few large ones.
@@ -90,6 +96,20 @@ int main()
               << rg[e].patch << ", " << CGAL::to_string(patch.type) << ", genus " << patch.genus << ", "
               << patch.faces << " faces\n";
   }
-  const bool ok = num_vertices(rg) == 4 && CGAL::number_of_loops(rg) == 1 && segmentation.patches.size() == num_edges(rg);
+
+  // Or prune before contouring: remove the extrema of persistence below 5% from f itself.
+  auto pruned = mesh.add_property_map<vertex_descriptor, double>("v:pruned", 0.).first;
+  CGAL::Reeb_graph<Mesh> pruned_rg;
+  t0 = std::chrono::steady_clock::now();
+  const CGAL::Scalar_function_simplification what = CGAL::simplify_scalar_function(mesh, f, pruned, 0.05 * range);
+  CGAL::compute_reeb_graph(mesh, pruned, pruned_rg);
+  const double pruned_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "pruned before contouring: " << what.minima_removed << " minima and " << what.maxima_removed
+            << " maxima removed from f in " << what.passes << " flooding passes; " << pruned_ms
+            << " ms with the graph, against " << noisy_ms << " ms for the graph and segmentation of the noisy function\n";
+  print_graph("graph of the pruned function", pruned_rg);
+
+  const bool ok = num_vertices(rg) == 4 && CGAL::number_of_loops(rg) == 1 && segmentation.patches.size() == num_edges(rg) &&
+                  num_vertices(pruned_rg) == 4 && CGAL::number_of_loops(pruned_rg) == 1;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

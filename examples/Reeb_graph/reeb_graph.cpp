@@ -1,6 +1,6 @@
 // reeb_graph: the command-line tool of the package.
 //
-//   reeb_graph [MESH] [--function SPEC] [--scalars FILE] [--json FILE|-] [--out DIR] [--persistence EPS[%]]
+//   reeb_graph [MESH] [--function SPEC] [--scalars FILE] [--json FILE|-] [--out DIR] [--persistence EPS[%]] [--prune EPS[%]]
 //
 // Reads a triangle mesh (OFF, OBJ or PLY; without MESH, the bundled genus-2 surface), takes
 // a scalar function (default: height along a fixed generic direction), computes its Reeb
@@ -21,6 +21,7 @@
 #include <CGAL/Reeb_graph/IO/write_segmentation_ply.h>
 #include <CGAL/Reeb_graph/IO/render_svg.h>
 #include <CGAL/Reeb_graph/Reeb_graph_persistence.h>
+#include <CGAL/Reeb_graph/function_simplification.h>
 
 #include "function_spec.h"
 
@@ -58,7 +59,9 @@ const char* const usage =
   "                    (--json then writes {\"frames\": [graphs], \"tracking\": {...}})\n"
   "  --persistence EPS simplify the graph: remove branches and loops of persistence < EPS, an absolute\n"
   "                    value or EPS% of the value range (the graph files get the simplified graph; the\n"
-  "                    segmentation and picture of --out stay those of the full graph)\n";
+  "                    segmentation and picture of --out stay those of the full graph)\n"
+  "  --prune EPS       before contouring, remove the minima and maxima of persistence < EPS (absolute or\n"
+  "                    EPS% of the value range) from the function: only the remaining saddles are contoured\n";
 
 struct Options
 {
@@ -67,12 +70,12 @@ struct Options
   std::string function = "height:0.3,0.5,0.81";
   std::string scalars, json;
   std::string out;
-  std::string persistence;
+  std::string persistence, prune;
   std::string frames;
 };
 
-// --persistence EPS or EPS%: the number, and whether it is a percentage of the value range.
-double parse_persistence(const std::string& spec, bool& percent)
+// --persistence / --prune EPS or EPS%: the number, and whether it is a percentage of the value range.
+double parse_threshold(const std::string& option, const std::string& spec, bool& percent)
 {
   percent = !spec.empty() && spec.back() == '%';
   const std::string number = percent ? spec.substr(0, spec.size() - 1) : spec;
@@ -80,7 +83,7 @@ double parse_persistence(const std::string& spec, bool& percent)
   double value = -1;
   try { value = std::stod(number, &used); } catch(const std::exception&) { used = 0; }
   if(used == 0 || used != number.size() || !std::isfinite(value) || value < 0)
-    throw CGAL::Reeb_graph_error("--persistence needs a non-negative number, or a percentage such as 5%, not '" + spec + "'");
+    throw CGAL::Reeb_graph_error(option + " needs a non-negative number, or a percentage such as 5%, not '" + spec + "'");
   return value;
 }
 
@@ -98,7 +101,8 @@ Options parse(int argc, char** argv)
     else if(a == "--json") o.json = value();
     else if(a == "--out") o.out = value();
     else if(a == "--frames") o.frames = value();
-    else if(a == "--persistence") { bool percent; o.persistence = value(); parse_persistence(o.persistence, percent); }
+    else if(a == "--persistence") { bool percent; o.persistence = value(); parse_threshold(a, o.persistence, percent); }
+    else if(a == "--prune") { bool percent; o.prune = value(); parse_threshold(a, o.prune, percent); }
     else if(a == "--help" || a == "-h") { std::cout << usage; std::exit(0); }
     else if(!a.empty() && a[0] == '-' && a != "-") throw CGAL::Reeb_graph_error("unknown option " + a);
     else { o.mesh = a; o.bundled = false; }
@@ -196,7 +200,7 @@ void write_out_dir(const std::string& dir, const Builder& builder,
 void simplify_by_persistence(const std::string& spec, CGAL::Reeb_graph<Mesh>& rg, std::ostream& log)
 {
   bool percent;
-  const double value = parse_persistence(spec, percent);
+  const double value = parse_threshold("--persistence", spec, percent);
   const double range = CGAL::value_range(rg);
   const double eps = percent ? value / 100 * range : value;
   const std::size_t loops_before = CGAL::number_of_loops(rg);
@@ -213,6 +217,21 @@ void simplify_by_persistence(const std::string& spec, CGAL::Reeb_graph<Mesh>& rg
       << " minima, " << count[CGAL::Critical_point_type::maximum] << " maxima, "
       << count[CGAL::Critical_point_type::saddle] << " saddles), " << num_edges(rg) << " arcs, "
       << CGAL::number_of_loops(rg) << " loops\n";
+}
+
+// --prune EPS: removes the small extrema from f itself (the tool's copy of the function).
+void prune_function(const std::string& spec, const Mesh& mesh, Mesh::Property_map<vertex_descriptor, double> f, std::ostream& log)
+{
+  bool percent;
+  const double value = parse_threshold("--prune", spec, percent);
+  double lowest = f[*vertices(mesh).begin()], highest = lowest;
+  for(vertex_descriptor v : vertices(mesh)) { lowest = (std::min)(lowest, f[v]); highest = (std::max)(highest, f[v]); }
+  const double eps = percent ? value / 100 * (highest - lowest) : value;
+  const auto t0 = std::chrono::steady_clock::now();
+  const CGAL::Scalar_function_simplification what = CGAL::simplify_scalar_function(mesh, f, f, eps);
+  const double ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  log << "pruned before contouring: eps " << eps << ": removed " << what.minima_removed << " minima and "
+      << what.maxima_removed << " maxima from the function (" << what.passes << " flooding passes) in " << ms << " ms\n";
 }
 
 // --frames FILE: one builder for all frames; consecutive graphs are matched by the tracker.
@@ -284,6 +303,8 @@ int run(const Options& o)
   } else {
     function_text = fill_function_from_spec(o.function, mesh, f);
   }
+
+  if(!o.prune.empty()) prune_function(o.prune, mesh, f, log);
 
   const CGAL::Mesh_topology topology = CGAL::compute_mesh_topology(mesh);
   CGAL::Reeb_graph<Mesh> rg;

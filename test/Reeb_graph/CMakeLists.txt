@@ -23,4 +23,10 @@ if(REEB_GRAPH_BUILD_EXAMPLES)
       add_test(NAME example_${ex} COMMAND ${ex})
     endif()
   endforeach()
+  # The tool's --prune: on the bundled surface with its height, nothing to prune, same graph.
+  if(TARGET reeb_graph)
+    add_test(NAME example_reeb_graph_prune COMMAND reeb_graph --prune 5%)
+    set_tests_properties(example_reeb_graph_prune PROPERTIES PASS_REGULAR_EXPRESSION
+      "removed 0 minima and 0 maxima.*reeb graph: 6 nodes, 7 arcs, 2 loops")
+  endif()
 endif()
