@@ -30,8 +30,15 @@ case "$scope" in all|tests) ;; *) echo "usage: $0 [all|tests]" >&2; exit 2 ;; es
 build="${REEB_GRAPH_SANITIZE_BUILD:-$root/build-asan}"
 jobs="${REEB_GRAPH_JOBS:-$(nproc)}"
 start=$(date +%s)
-bash "$root/scripts/install_dependencies.sh"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+bash "$root/scripts/install_dependencies.sh" ninja-build
+# Ninja: CMake's Makefiles build the targets named on the command line one after the other
+# (.NOTPARALLEL), which leaves a core idle with one source file a target
+if [ -f "$build/CMakeCache.txt" ] && ! grep -q '^CMAKE_GENERATOR:INTERNAL=Ninja$' "$build/CMakeCache.txt"; then
+  grep -q '^REEB_GRAPH_SANITIZE:BOOL=ON$' "$build/CMakeCache.txt" ||
+    { echo "sanitize.sh: $build is not a sanitizer build directory" >&2; exit 2; }
+  rm -rf "$build"   # an older sanitizer build made with Makefiles
+fi
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
       -DCMAKE_CXX_FLAGS="-D_GLIBCXX_SANITIZE_VECTOR=1 -fsanitize-recover=bool ${REEB_GRAPH_SANITIZE_FLAGS:-}" \
       -DREEB_GRAPH_SANITIZE=ON -DREEB_GRAPH_BUILD_TESTS=ON -DREEB_GRAPH_BUILD_EXAMPLES=ON >/dev/null
 select='.'

@@ -491,6 +491,27 @@ TEST_CASE("library: non-manifold vertex (two fans sharing a vertex) is an error 
   EXPECT_FIXED("non-manifold-fans", failure);
 }
 
+TEST_CASE("library: a mesh that CGAL's add_face() left invalid is an error")
+{
+  // fuzzer finding findings/crash-26e35924...: around vertex 2, two fans (6-4, 7-1) and a
+  // disk (8-5-3-0-8). CGAL 5.5's Surface_mesh::add_face() accepts the face that closes the
+  // disk, after which the disk is not reachable around vertex 2: is_valid_polygon_mesh() fails.
+  Mesh m;
+  for(int i = 0; i < 9; ++i) m.add_vertex(Point(std::cos(i), std::sin(i), 0.1 * i));
+  const int faces[6][3] = {{2, 5, 3}, {2, 3, 0}, {2, 6, 4}, {2, 8, 5}, {7, 1, 2}, {8, 2, 0}};
+  for(const auto& f : faces) m.add_face(Vertex(f[0]), Vertex(f[1]), Vertex(f[2]));
+  const bool invalid = !CGAL::is_valid_polygon_mesh(m);
+  std::cout << "  add_face() built " << m.number_of_faces() << " faces, " << (invalid ? "an invalid" : "a valid") << " mesh" << std::endl;
+  const std::string checked = error_of([&] { CGAL::check_reeb_graph_input(m); });
+  const std::string error = isolated([&]() -> std::string {   // a child process: it may crash
+    const std::string e = error_of([&] { compute(m, std::vector<double>{0, 1, 2, 3, 4, 5, 6, 7, 8}); });
+    return e.empty() ? "(no error)" : e;
+  });
+  std::cout << "  compute_reeb_graph: " << error << std::endl;
+  CHECK_CTX(error != "(no error)" && error.find("crashed") == std::string::npos && error.find("exited") == std::string::npos, error);
+  if(invalid) CHECK_CTX(checked.find("vertex 2") != std::string::npos || checked.find("not a valid polygon mesh") != std::string::npos, checked);
+}
+
 TEST_CASE("library: a face that is not a triangle is an error")
 {
   Mesh m;
@@ -1270,6 +1291,24 @@ TEST_CASE("files: color OFF (COFF, CNOFF, CN4OFF, face colors) read or refused w
     });
     for(const std::string& w : words) CHECK_CTX(error.find(w) != std::string::npos, name + ": '" + error + "' lacks '" + w + "'");
     CHECK_CTX(error.find("crashed") == std::string::npos && error.find("exited") == std::string::npos, name + ": " + error);
+  }
+}
+
+// Fuzzer finding findings/crash-845d8bd7...: CGAL 5.5's OFF header reader computes 2 * edges in
+// int (signed overflow, UBSan). The edge count is not used: up to 1073741823 it is read.
+TEST_CASE("files: an OFF edge count that overflows CGAL's header reader is refused")
+{
+  const std::string body = "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  for(const auto& [edges, ok] : std::vector<std::pair<std::string, bool> >{
+        {"0", true}, {"3", true}, {"1073741823", true}, {"1073741824", false}, {"2147483647", false}}) {
+    const std::string path = write_file("edges.off", "OFF\n3 1 " + edges + "\n" + body);
+    const std::string error = isolated([&]() -> std::string {
+      Mesh m;
+      const std::string e = error_of([&] { CGAL::read_mesh_for_reeb_graph(path, m); });
+      return e.empty() ? (m.number_of_faces() == 1 ? "" : "wrong mesh") : e;
+    });
+    if(ok) CHECK_CTX(error.empty(), edges + ": " + error);
+    else CHECK_CTX(error.find("line 2: the edge count " + edges + " is too large") != std::string::npos, edges + ": " + error);
   }
 }
 

@@ -352,9 +352,13 @@ void run_direct(const std::string& path, const uint8_t* spec, std::size_t spec_s
     if(std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) continue;
     m.add_face(face);
   }
-  FUZZ_CHECK(CGAL::is_valid_polygon_mesh(m) || m.number_of_faces() == 0 || [&] {
-               for(Vertex v : m.vertices()) if(m.is_isolated(v)) return true;
-               return false; }(), "add_face built an invalid mesh");
+  // CGAL 5.5's add_face() can build an invalid mesh: it accepts the face that closes the
+  // umbrella of a vertex that has other fans (findings/crash-26e35924...), and the closed
+  // umbrella is then not reachable around the vertex. Such a mesh must be refused.
+  // (is_valid_polygon_mesh() also fails on isolated vertices, which are valid input.)
+  const bool broken = m.number_of_faces() != 0 && !CGAL::is_valid_polygon_mesh(m) && [&] {
+    for(Vertex v : m.vertices()) if(m.is_isolated(v)) return false;
+    return true; }();
   const bool triangles = CGAL::is_triangle_mesh(m);
   std::vector<typename Mesh::Halfedge_index> umbrellas;
   CGAL::Polygon_mesh_processing::non_manifold_vertices(m, std::back_inserter(umbrellas));
@@ -381,6 +385,10 @@ void run_direct(const std::string& path, const uint8_t* spec, std::size_t spec_s
     FUZZ_CHECK(!error.empty() && error.find('\n') == std::string::npos, "bad error message '" << error << "'");
   }
   FUZZ_CHECK(snapshot_points(m, values) == before, "the input mesh or function was modified");
+  if(broken) {
+    FUZZ_CHECK(!error.empty(), "no error for a mesh that is not a valid polygon mesh");
+    return;
+  }
   if(!triangles) {
     FUZZ_CHECK(error.find("not triangles") != std::string::npos, "no error for a polygon face: '" << error << "'");
     return;

@@ -409,6 +409,12 @@ inline Off_header scan_off(const std::string& path, Soup_shape& shape)
       fail(path, "truncated file: the OFF header has no 'vertices faces edges' counts");
     k = 0;
   }
+  // CGAL 5.5's header reader computes 2 * edges and int(2.1 * (vertices + faces + 10)) in int
+  // (the second is checked once the file is known to hold that many elements, at the end)
+  const std::size_t header_line = lr.number;
+  if(counts[2] > (std::numeric_limits<int>::max)() / 2)
+    fail(path, line_prefix(lr.number) + "the edge count " + std::to_string(counts[2]) +
+               " is too large (CGAL's OFF reader overflows above 1073741823; it is not used, 0 is fine)");
   h.vertices = std::size_t(counts[0]);
   h.faces = std::size_t(counts[1]);
   shape.vertices = h.vertices;
@@ -486,6 +492,8 @@ inline Off_header scan_off(const std::string& path, Soup_shape& shape)
   if(lr.next_content(line, tok, '#'))
     fail(path, line_prefix(lr.number) + "unexpected data after the " + std::to_string(h.faces) +
                " faces declared in the header (wrong counts in the header?)");
+  if(h.vertices + h.faces > 1000000000)
+    fail(path, line_prefix(header_line) + "more than 10^9 vertices and faces together: too large for CGAL's OFF reader");
   return h;
 }
 
