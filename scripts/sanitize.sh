@@ -19,10 +19,11 @@
 #
 # One known finding in CGAL, suppressed: CGAL 5.5's Eigen_sparse_matrix leaves m_is_symmetric
 # uninitialized in its default constructor and swap() loads it ("load of value 199, which is
-# not a valid value for type 'bool'"), in the heat method behind compute_geodesic_distance_function
-# (test_scalar_functions, example_geodesic_distance_example). Only the bool check is
-# recoverable (-fsanitize-recover=bool) and scripts/ubsan_suppressions.txt suppresses it in
-# that header alone; a bool load anywhere else still halts the test.
+# not a valid value for type 'bool'", a different value each run, sometimes none) in the heat
+# method behind compute_geodesic_distance_function (test_scalar_functions,
+# example_geodesic_distance_example). Only the bool check is recoverable
+# (-fsanitize-recover=bool), and scripts/ubsan_suppressions.txt suppresses it in
+# std::swap<bool> alone (the frame UBSan matches); any other invalid bool load still halts.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 scope="${1:-all}"
@@ -34,13 +35,17 @@ bash "$root/scripts/install_dependencies.sh" ninja-build
 # Ninja: CMake's Makefiles build the targets named on the command line one after the other
 # (.NOTPARALLEL), which leaves a core idle with one source file a target
 if [ -f "$build/CMakeCache.txt" ] && ! grep -q '^CMAKE_GENERATOR:INTERNAL=Ninja$' "$build/CMakeCache.txt"; then
-  grep -q '^REEB_GRAPH_SANITIZE:BOOL=ON$' "$build/CMakeCache.txt" ||
+  grep -q -e '^REEB_GRAPH_SANITIZE:BOOL=ON$' -e '^CMAKE_CXX_FLAGS:STRING=-fsanitize=address' "$build/CMakeCache.txt" ||
     { echo "sanitize.sh: $build is not a sanitizer build directory" >&2; exit 2; }
   rm -rf "$build"   # an older sanitizer build made with Makefiles
 fi
+# The flags are given here, not by the REEB_GRAPH_SANITIZE option, whose
+# -fno-sanitize-recover=undefined would come after -fsanitize-recover=bool and win.
+sanitize="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -fsanitize-recover=bool"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
-      -DCMAKE_CXX_FLAGS="-D_GLIBCXX_SANITIZE_VECTOR=1 -fsanitize-recover=bool ${REEB_GRAPH_SANITIZE_FLAGS:-}" \
-      -DREEB_GRAPH_SANITIZE=ON -DREEB_GRAPH_BUILD_TESTS=ON -DREEB_GRAPH_BUILD_EXAMPLES=ON >/dev/null
+      -DCMAKE_CXX_FLAGS="$sanitize -D_GLIBCXX_SANITIZE_VECTOR=1 ${REEB_GRAPH_SANITIZE_FLAGS:-}" \
+      -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+      -DREEB_GRAPH_SANITIZE=OFF -DREEB_GRAPH_BUILD_TESTS=ON -DREEB_GRAPH_BUILD_EXAMPLES=ON >/dev/null
 select='.'
 if [ "$scope" = tests ]; then
   # the test programs by their ctest names (test_*), and the tool
@@ -52,11 +57,19 @@ else
   cmake --build "$build" -j"$jobs"
 fi
 built=$(date +%s)
-echo "sanitize.sh ($scope): built in $((built - start)) s"
+# CPU seconds of the finished child processes so far, into $cpu_s (wall time depends on the
+# machine's load). `times` must run in this shell: in a pipe or $(...) it sees a subshell.
+cpu() {
+  times > "$build/.times"
+  cpu_s=$(tail -1 "$build/.times" | awk '{ t = 0; for(i = 1; i <= 2; ++i) { split($i, a, /[ms]/); t += a[1] * 60 + a[2] } printf "%d", t }')
+}
+cpu; build_cpu=$cpu_s
+echo "sanitize.sh ($scope): built in $((built - start)) s (CPU $build_cpu s)"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:check_initialization_order=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$root/scripts/ubsan_suppressions.txt"
 export REEB_GRAPH_QUICK=1
 status=0
 (cd "$build" && ctest --output-on-failure -j"$jobs" --timeout 1200 -R "$select") || status=$?
-echo "sanitize.sh ($scope): tests in $(( $(date +%s) - built )) s, total $(( $(date +%s) - start )) s"
+cpu
+echo "sanitize.sh ($scope): tests in $(( $(date +%s) - built )) s (CPU $(( cpu_s - build_cpu )) s), total $(( $(date +%s) - start )) s"
 exit "$status"
