@@ -302,33 +302,54 @@ TEST_CASE("parallel classification and tracing give the sequential result, bit f
   }
 }
 
+// Halfedge by halfedge, vertex and face by vertex and face: the same mesh, points included.
+bool same_connectivity(const Mesh& a, const Mesh& b)
+{
+  if(num_vertices(a) != num_vertices(b) || num_halfedges(a) != num_halfedges(b) || num_faces(a) != num_faces(b))
+    return false;
+  for(auto h : halfedges(a))
+    if(target(h, a) != target(h, b) || next(h, a) != next(h, b) || prev(h, a) != prev(h, b) || face(h, a) != face(h, b))
+      return false;
+  for(auto v : vertices(a)) if(halfedge(v, a) != halfedge(v, b) || a.point(v) != b.point(v)) return false;
+  for(auto f : faces(a)) if(halfedge(f, a) != halfedge(f, b)) return false;
+  return true;
+}
+
 // The builder reads a plain Surface_mesh in place and copies any other input once, by
-// elements (other point map) or face by face (other index map); it reuses its cut mesh
-// from one call to the next. None of this may change the result.
+// elements (other point map) or face by face (other index map); it undoes its cut from one
+// call to the next instead of copying again. None of this may change the result.
 TEST_CASE("input read in place, copied, or reused for many functions: the same graph")
 {
-  Mesh m = test_meshes::genus_surface(2, 3);
-  std::vector<std::vector<double> > frames;
-  for(unsigned k = 0; k < 4; ++k) frames.push_back(test_meshes::random_values(m, 20 + k));
-  frames.push_back(test_meshes::height_values(m, dx, dy, dz));
-  auto identity = m.add_property_map<vertex_descriptor, std::size_t>("v:test_index", 0).first;
-  for(vertex_descriptor v : vertices(m)) identity[v] = std::size_t(v);
-  CGAL::Reeb_graph_builder<Mesh> in_place(m);
-  CGAL::Reeb_graph_builder<Mesh> by_elements(m, CGAL::parameters::vertex_point_map(get(CGAL::vertex_point, m)));
-  CGAL::Reeb_graph_builder<Mesh> by_faces(m, CGAL::parameters::vertex_index_map(identity));
-  for(const auto& values : frames) {
-    auto f = function_map(m, values);
-    Graph fresh, a, b, c;
-    CGAL::compute_reeb_graph(m, f, fresh);
-    in_place(f, a);
-    by_elements(f, b);
-    by_faces(f, c);
-    const std::string expected = dump(fresh);
-    CHECK(dump(a) == expected);
-    CHECK(dump(b) == expected);
-    CHECK(dump(c) == expected);
-    CHECK_EQUAL(num_faces(in_place.cut_mesh()), num_faces(by_faces.cut_mesh()));
-    m.remove_property_map(f);
+  for(Mesh m : {test_meshes::genus_surface(2, 3), test_meshes::disk_with_holes(3, 12)}) {
+    std::vector<std::vector<double> > frames;
+    for(unsigned k = 0; k < 4; ++k) frames.push_back(test_meshes::random_values(m, 20 + k));
+    frames.push_back(test_meshes::height_values(m, dx, dy, dz));
+    auto identity = m.add_property_map<vertex_descriptor, std::size_t>("v:test_index", 0).first;
+    for(vertex_descriptor v : vertices(m)) identity[v] = std::size_t(v);
+    CGAL::Reeb_graph_builder<Mesh> in_place(m);
+    CGAL::Reeb_graph_builder<Mesh> by_elements(m, CGAL::parameters::vertex_point_map(get(CGAL::vertex_point, m)));
+    CGAL::Reeb_graph_builder<Mesh> by_faces(m, CGAL::parameters::vertex_index_map(identity));
+    for(const auto& values : frames) {
+      auto f = function_map(m, values);
+      Graph fresh, a, b, c;
+      CGAL::compute_reeb_graph(m, f, fresh);
+      in_place(f, a);
+      by_elements(f, b);
+      by_faces(f, c);
+      const std::string expected = dump(fresh);
+      CHECK(dump(a) == expected);
+      CHECK(dump(b) == expected);
+      CHECK(dump(c) == expected);
+      // The reused builders undid their previous cut: their cut meshes are those of a new one.
+      CGAL::Reeb_graph_builder<Mesh> new_in_place(m);
+      CGAL::Reeb_graph_builder<Mesh> new_by_faces(m, CGAL::parameters::vertex_index_map(identity));
+      Graph d, e;
+      new_in_place(f, d);
+      new_by_faces(f, e);
+      CHECK(same_connectivity(in_place.cut_mesh(), new_in_place.cut_mesh()));
+      CHECK(same_connectivity(by_faces.cut_mesh(), new_by_faces.cut_mesh()));
+      m.remove_property_map(f);
+    }
   }
 }
 

@@ -40,6 +40,10 @@ struct Cut_mesh
   struct Edge_crossing { std::size_t lower, upper; double t; };
   std::vector<std::vector<Edge_crossing> > contour_crossings;
   std::vector<halfedge_descriptor> first_chord;          // per contour, halfedge saddle -> first point
+  // The input whose cut `mesh` holds (null while a cut is being made), and the input faces
+  // it split: undoing the cut there is cheaper than copying the whole input again.
+  const Mesh* cut_of = nullptr;
+  std::vector<std::uint32_t> split_faces;
 
   std::size_t key(vertex_descriptor v) const
   {
@@ -73,15 +77,26 @@ public:
   Contour_cutter(const Mesh& input, const Order& order, const Traits& traits)
     : input_(input), order_(order), traits_(traits) {}
 
-  // `cut` starts as a copy of the input mesh; its buffers are reused between calls.
+  // `cut` starts as a copy of the input mesh, or as the cut of the previous call with that cut
+  // undone; its buffers are reused between calls.
   void operator()(const std::vector<Critical_contour<Mesh> >& contours, Cut& cut)
   {
     // Each crossing adds a vertex and an edge, and (with the triangulation of the pieces) about
-    // two faces and two more edges: room for them is made once, with the copy.
+    // two faces and two more edges: room for them is made once.
     std::size_t crossings = 0;
     for(const auto& c : contours) crossings += c.crossed.size();
-    copy_surface_mesh(input_, cut.mesh, [this](vertex_descriptor v) { return input_.point(v); },
-                      crossings, 3 * crossings + contours.size(), 2 * crossings + contours.size());
+    const std::size_t extra_edges = 3 * crossings + contours.size(), extra_faces = 2 * crossings + contours.size();
+    if(cut.cut_of == &input_) {
+      undo_cut(cut);
+      cut.mesh.reserve(typename Mesh::size_type(num_vertices(input_) + crossings),
+                       typename Mesh::size_type(num_edges(input_) + extra_edges),
+                       typename Mesh::size_type(num_faces(input_) + extra_faces));
+    } else {
+      copy_surface_mesh(input_, cut.mesh, [this](vertex_descriptor v) { return input_.point(v); },
+                        crossings, extra_edges, extra_faces);
+    }
+    cut.cut_of = nullptr;
+    cut.split_faces.clear();
     cut.input_vertices = num_vertices(input_);
     cut.inserted_key.clear();
     cut.is_contour = cut.mesh.template add_property_map<typename Mesh::Edge_index, bool>("e:contour", false).first;
@@ -91,6 +106,7 @@ public:
     rank_contours(contours);
     split_crossed_edges(contours, cut);
     split_crossed_faces(contours, cut);
+    cut.cut_of = &input_;
   }
 
 private:
@@ -181,6 +197,7 @@ private:
     for(std::size_t i = 0; i < chords.size();) {
       const std::uint64_t f_index = chords[i].key >> 32;
       const face_descriptor f{typename Mesh::size_type(f_index)};
+      cut.split_faces.push_back(std::uint32_t(f_index));
       pieces.assign(1, f);
       for(; i < chords.size() && (chords[i].key >> 32) == f_index; ++i) {
         const Chord& ch = chords[i];
@@ -195,6 +212,37 @@ private:
       }
       for(face_descriptor p : pieces) triangulate_convex_piece(p, std::uint32_t(f_index), cut.mesh);
     }
+  }
+
+  // Makes `cut.mesh` the input again: drops the elements the cut added (they come after those
+  // of the input) and restores the connectivity around the split faces, the only input
+  // elements the Euler operations changed: their halfedges, the opposite ones and their border
+  // neighbours, their corners. Properties of input elements are untouched (contour edges and
+  // patch labels are set on added elements or rewritten by every call).
+  void undo_cut(Cut& cut) const
+  {
+    Mesh& m = cut.mesh;
+    m.resize(typename Mesh::size_type(num_vertices(input_)), typename Mesh::size_type(num_edges(input_)),
+             typename Mesh::size_type(num_faces(input_)));
+    auto restore = [&](halfedge_descriptor h) {
+      m.set_target(h, target(h, input_));
+      m.set_face(h, face(h, input_));
+      m.set_next(h, next(h, input_));
+      m.set_next(prev(h, input_), h);
+      m.set_halfedge(target(h, input_), halfedge(target(h, input_), input_));
+    };
+    for(std::uint32_t f_index : cut.split_faces) {
+      const face_descriptor f{typename Mesh::size_type(f_index)};
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, input_), input_)) {
+        const halfedge_descriptor o = opposite(h, input_);
+        restore(h);
+        restore(o);
+        if(is_border(o, input_)) { restore(prev(o, input_)); restore(next(o, input_)); }
+        else m.set_halfedge(face(o, input_), halfedge(face(o, input_), input_));
+      }
+      m.set_halfedge(f, halfedge(f, input_));
+    }
+    CGAL_assertion(m.is_valid(false));
   }
 
   // The halfedge that ends at crossing point j of contour c inside (a piece of) face f.
