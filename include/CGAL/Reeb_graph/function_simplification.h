@@ -9,6 +9,7 @@
 
 #include <CGAL/Reeb_graph/height_function.h>
 #include <CGAL/Reeb_graph_traits.h>
+#include <CGAL/Iterator_range.h>
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +18,6 @@
 #include <numeric>
 #include <queue>
 #include <sstream>
-#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -41,22 +41,20 @@ struct Sweep_order
   const std::vector<double>& f;
   Less less;
   bool upward;
-  bool operator()(std::size_t a, std::size_t b) const { return entries({f[a], a}, {f[b], b}); }
-  bool entries(const std::pair<double, std::size_t>& a, const std::pair<double, std::size_t>& b) const
-  { return upward ? less(a.first, a.second, b.first, b.second) : less(b.first, b.second, a.first, a.second); }
+  bool operator()(std::size_t a, std::size_t b) const
+  { return upward ? less(f[a], a, f[b], b) : less(f[b], b, f[a], a); }
 };
 
-// The extrema that are first in the sweep among their neighbours whose persistence (elder
-// rule: the younger of two merging components dies) reaches `threshold`; the oldest extremum
-// of each connected component lives forever. Returns the number of extrema left out.
-template <class Order>
-std::size_t persistent_extrema(const Vertex_adjacency& adj, const Order& before, double threshold,
-                               std::vector<char>& keep)
+// The extrema that are first in the sweep (the vertices in the order `before`) among their
+// neighbours whose persistence (elder rule: the younger of two merging components dies)
+// reaches `threshold`; the oldest extremum of each connected component lives forever.
+// Returns the number of extrema left out.
+template <class Order, class Sweep>
+std::size_t persistent_extrema(const Vertex_adjacency& adj, const Order& before, const Sweep& sweep,
+                               double threshold, std::vector<char>& keep)
 {
   const std::size_t n = adj.size(), none = (std::numeric_limits<std::size_t>::max)();
-  std::vector<std::size_t> sweep(n), parent(n), oldest(n, none);
-  std::iota(sweep.begin(), sweep.end(), std::size_t(0));
-  std::sort(sweep.begin(), sweep.end(), before);
+  std::vector<std::size_t> parent(n), oldest(n, none);
   std::vector<char> swept(n, 0);
   auto find = [&parent](std::size_t i) {
     while(parent[i] != i) i = parent[i] = parent[parent[i]];
@@ -89,31 +87,40 @@ std::size_t persistent_extrema(const Vertex_adjacency& adj, const Order& before,
 // One flooding pass from the kept extrema in the sweep order: every other vertex is reached
 // from one visited before it, so it is no extremum of this kind. Values are changed only where
 // a vertex comes before the last visited one: it then gets the next double after it.
+// `sweep` lists the vertices in the order `before` of the current values; `visited` receives
+// the order of the visits, which is that of the new values. The sweep visits the vertices in
+// its order when they are reached; only those reached after the sweep has passed them (the
+// removed basins) wait in a priority queue, so that the visits are in the order of a full
+// priority flood at the cost of a scan.
 template <class Order>
-void flood(const Vertex_adjacency& adj, const std::vector<char>& keep, std::vector<double>& g, const Order& before)
+void flood(const Vertex_adjacency& adj, const std::vector<char>& keep, std::vector<double>& g, const Order& before,
+           const std::vector<std::size_t>& sweep, std::vector<std::size_t>& visited)
 {
-  const std::size_t n = adj.size(), none = (std::numeric_limits<std::size_t>::max)();
-  // Entries carry the value they were pushed with: a visited vertex may change value while
-  // other entries of it wait in the queue.
-  typedef std::pair<double, std::size_t> Entry;
-  auto later = [&before](const Entry& a, const Entry& b) { return before.entries(b, a); };
-  std::priority_queue<Entry, std::vector<Entry>, decltype(later)> front(later);
-  std::vector<char> visited(n, 0);
-  for(std::size_t i = 0; i < n; ++i) if(keep[i]) front.push(Entry(g[i], i));
+  const std::size_t n = adj.size();
+  std::vector<std::size_t> position(n);
+  for(std::size_t i = 0; i < n; ++i) position[sweep[i]] = i;
+  auto later = [&before](std::size_t a, std::size_t b) { return before(b, a); };
+  std::priority_queue<std::size_t, std::vector<std::size_t>, decltype(later)> passed(later);
+  std::vector<char> reached(keep);   // a reached vertex keeps its value until it is visited
   const double towards = before.upward ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
-  std::size_t last = none;
-  while(!front.empty()) {
-    const std::size_t v = front.top().second;
-    front.pop();
-    if(visited[v]) continue;
-    visited[v] = 1;
-    if(last != none && !before(last, v)) g[v] = std::nextafter(g[last], towards);
-    last = v;
+  visited.clear();
+  std::size_t i = 0;
+  auto visit = [&](std::size_t v) {
+    if(!visited.empty() && !before(visited.back(), v)) g[v] = std::nextafter(g[visited.back()], towards);
+    visited.push_back(v);
     for(std::size_t k = adj.offset[v]; k < adj.offset[v + 1]; ++k) {
       const std::size_t u = adj.neighbour[k];
-      if(!visited[u]) front.push(Entry(g[u], u));
+      if(!reached[u]) { reached[u] = 1; if(position[u] < i) passed.push(u); }
     }
+  };
+  while(true) {
+    if(!passed.empty()) { const std::size_t v = passed.top(); passed.pop(); visit(v); continue; }
+    while(i < n && !reached[sweep[i]]) ++i;
+    if(i == n) break;
+    visit(sweep[i]);
+    ++i;
   }
+  CGAL_assertion(visited.size() == n);
 }
 
 // Whether the extrema of this kind of `g` are exactly the kept ones.
@@ -216,17 +223,27 @@ simplify_scalar_function(const TriangleMesh& tm, VertexScalarMap f, VertexValueM
   const RF::Sweep_order<decltype(less)> up{g, less, true}, down{g, less, false};
   Scalar_function_simplification result;
   std::vector<char> keep_min, keep_max;
-  result.minima_removed = RF::persistent_extrema(adj, up, persistence_threshold, keep_min);
-  result.maxima_removed = RF::persistent_extrema(adj, down, persistence_threshold, keep_max);
+  std::vector<std::size_t> ascending(n);
+  std::iota(ascending.begin(), ascending.end(), std::size_t(0));
+  std::sort(ascending.begin(), ascending.end(), up);
+  result.minima_removed = RF::persistent_extrema(adj, up, ascending, persistence_threshold, keep_min);
+  result.maxima_removed = RF::persistent_extrema(adj, down, make_range(ascending.rbegin(), ascending.rend()),
+                                                 persistence_threshold, keep_max);
   // Each pass leaves only kept extrema of its kind but may create extrema of the other kind
   // (a flooded basin's last vertex can become a peak); a few alternations remove them.
+  // The visits of a pass are in the order of the new values: reversed, they are the sweep of
+  // the next pass.
   const std::size_t max_passes = 100;
-  while((result.minima_removed + result.maxima_removed) > 0 &&
-        !(RF::only_kept_extrema(adj, keep_min, up) && RF::only_kept_extrema(adj, keep_max, down))) {
-    if(result.passes == max_passes) RF::fail(fn, "the flooding did not converge");
-    RF::flood(adj, keep_min, g, up);
-    RF::flood(adj, keep_max, g, down);
-    result.passes += 2;
+  if(result.minima_removed + result.maxima_removed > 0) {
+    std::vector<std::size_t> visited;
+    do {
+      if(result.passes == max_passes) RF::fail(fn, "the flooding did not converge");
+      RF::flood(adj, keep_min, g, up, ascending, visited);
+      std::reverse(visited.begin(), visited.end());
+      RF::flood(adj, keep_max, g, down, visited, ascending);
+      std::reverse(ascending.begin(), ascending.end());
+      result.passes += 2;
+    } while(!(RF::only_kept_extrema(adj, keep_min, up) && RF::only_kept_extrema(adj, keep_max, down)));
   }
   for(std::size_t i = 0; i < n; ++i) put(simplified, by_index[i], g[i]);
   return result;
