@@ -154,7 +154,9 @@ values of each removed basin just above the level where the sweep enters it, a s
 kept maxima lowers the removed peaks, and the two alternate until only the kept extrema are
 left. Values outside the removed basins and peaks are unchanged; changed values exceed the
 original range by a few units in the last place at most. The saddles that paired with the
-removed extrema disappear with them; loops of the Reeb graph (saddle-saddle pairs) are kept.
+removed extrema disappear with them; the saddles of loops are paired with no extremum and stay,
+though a loop can still be lost where the flooding leaves a multiple saddle (the benchmark shows
+one such case: 7 of the 8 handles of a genus-8 mesh).
 The order of the vertices is that of the Reeb graph (`Traits::Less_in_vertex_order`), so ties
 in `f` are broken by vertex index here too.
 
