@@ -738,11 +738,25 @@ TEST_CASE("reference: agrees with the brute force on the shared non-manifold sou
   CHECK(tested > 0);
 }
 
+// AddressSanitizer (scripts/sanitize.sh) makes the code about 2-3x slower: budgets x 4 there.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double sanitizer_slowdown = 4;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr double sanitizer_slowdown = 4;
+#else
+constexpr double sanitizer_slowdown = 1;
+#endif
+#else
+constexpr double sanitizer_slowdown = 1;
+#endif
+
 TEST_CASE("reference: timing on large meshes")
 {
   using namespace test_meshes;
   // The budget is on CPU time: wall time on a shared, loaded machine says little.
   auto time = [](const std::string& what, const Mesh& m, const std::vector<double>& f, double budget) {
+    budget *= sanitizer_slowdown;
     std::vector<Triangle> faces;
     to_soup(m, faces);
     const auto t0 = std::chrono::steady_clock::now();
