@@ -23,15 +23,7 @@ typedef CGAL::Reeb_graph<Mesh> Graph;
 namespace {
 
 // The graph as a multigraph labelled by input vertex ids, the form the reference gives.
-template <class G>
-reference::Labelled_multigraph labelled(const G& rg)
-{
-  reference::Labelled_multigraph g;
-  for(auto v : CGAL::make_range(vertices(rg))) g.nodes.insert(rg[v].vertex_index);
-  for(auto e : CGAL::make_range(edges(rg)))
-    g.arcs.insert({rg[source(e, rg)].vertex_index, rg[target(e, rg)].vertex_index});
-  return g;
-}
+using reference::labelled;
 
 reference::Labelled_multigraph reference_graph(const Mesh& m, const std::vector<double>& values)
 {

@@ -29,15 +29,7 @@ Mesh::Property_map<vertex_descriptor, double> function_map(Mesh& m, const std::v
   return f;
 }
 
-template <class G>
-reference::Labelled_multigraph labelled(const G& rg)
-{
-  reference::Labelled_multigraph g;
-  for(auto v : CGAL::make_range(vertices(rg))) g.nodes.insert(rg[v].vertex_index);
-  for(auto e : CGAL::make_range(edges(rg)))
-    g.arcs.insert({rg[source(e, rg)].vertex_index, rg[target(e, rg)].vertex_index});
-  return g;
-}
+using reference::labelled;
 
 // A_k with its region nodes contracted, and its saddles of one arc in and one out too: the
 // Reeb graph once all saddles are processed.

@@ -98,6 +98,18 @@ inline std::ostream& operator<<(std::ostream& os, const Labelled_multigraph& g)
   return os << "}";
 }
 
+// A graph of the package (a Boost graph whose node bundles have `vertex_index`) in the same
+// form, to compare with the reference.
+template <class ReebGraph>
+Labelled_multigraph labelled(const ReebGraph& rg)
+{
+  Labelled_multigraph g;
+  for(auto v = vertices(rg).first; v != vertices(rg).second; ++v) g.nodes.insert(rg[*v].vertex_index);
+  for(auto e = edges(rg).first; e != edges(rg).second; ++e)
+    g.arcs.insert({rg[source(*e, rg)].vertex_index, rg[target(*e, rg)].vertex_index});
+  return g;
+}
+
 // A short description of the first difference between a and b, "" when equal.
 inline std::string first_difference(const Labelled_multigraph& a, const Labelled_multigraph& b)
 {
