@@ -9,6 +9,7 @@
 #include <CGAL/Reeb_graph/IO/read_mesh.h>
 
 #include "test_harness.h"
+#include "test_files.h"
 
 #include <chrono>
 #include <cstdint>
@@ -32,41 +33,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-#define CHECK_CTX(cond, ctx) do { if(!(cond)) test_harness::report_failure(__FILE__, __LINE__, \
-  std::string(#cond) + "  [" + (ctx) + "]"); } while(0)
-
-// ----- files -----------------------------------------------------------------------------
-
-struct Temp_dir
-{
-  fs::path dir;
-  Temp_dir()
-  {
-    std::random_device rd;
-    dir = fs::temp_directory_path() /
-          ("reeb_graph_input_validation_" + std::to_string(::getpid()) + "_" + std::to_string(rd() % 1000000));
-    fs::create_directories(dir);
-  }
-  ~Temp_dir() { std::error_code ec; fs::remove_all(dir, ec); }
-};
-
-const fs::path& tmp_dir() { static Temp_dir d; return d.dir; }
-
-std::string write_file(const std::string& name, const std::string& bytes)
-{
-  const fs::path p = tmp_dir() / name;
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), std::streamsize(bytes.size()));
-  return p.string();
-}
-
-std::string read_bytes(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test_files::tmp_dir;
+using test_files::write_file;
+using test_files::read_bytes;
 
 bool contains(const std::string& s, const std::string& w) { return s.find(w) != std::string::npos; }
 

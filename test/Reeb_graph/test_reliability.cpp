@@ -26,6 +26,7 @@
 #endif
 
 #include "test_harness.h"
+#include "test_files.h"
 #include "test_meshes.h"
 #include "reference_reeb_graph.h"
 
@@ -68,39 +69,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-#define CHECK_CTX(cond, ctx) do { if(!(cond)) test_harness::report_failure(__FILE__, __LINE__, \
-  std::string(#cond) + "  [" + (ctx) + "]"); } while(0)
-
-// ----- files ---------------------------------------------------------------------------------
-
-struct Temp_dir
-{
-  fs::path dir;
-  Temp_dir()
-  {
-    dir = fs::temp_directory_path() / ("reeb_graph_reliability_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-  }
-  ~Temp_dir() { std::error_code ec; fs::remove_all(dir, ec); }
-};
-
-const fs::path& tmp_dir() { static Temp_dir d; return d.dir; }
-
-std::string write_file(const std::string& name, const std::string& bytes)
-{
-  const fs::path p = tmp_dir() / name;
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), std::streamsize(bytes.size()));
-  return p.string();
-}
-
-std::string read_bytes(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
+using test_files::tmp_dir;
+using test_files::write_file;
+using test_files::read_bytes;
 
 std::uint64_t fnv1a(const std::string& s)
 {
