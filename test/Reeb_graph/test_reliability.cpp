@@ -1326,8 +1326,6 @@ TEST_CASE("fuzz: the seed corpus and the saved findings replay without finding")
 #ifdef REEB_GRAPH_SOURCE_DIR
   const fs::path fuzz_dir = fs::path(REEB_GRAPH_SOURCE_DIR) / "test" / "Reeb_graph" / "fuzz";
   if(!fs::is_directory(fuzz_dir / "corpus")) { std::cout << "  skip: no seed corpus in " << fuzz_dir << std::endl; return; }
-  // seeds made to show a known library bug
-  const std::map<std::string, std::string> seed_bugs = {};
   std::size_t seeds = 0, findings = 0;
   for(const char* sub : {"corpus", "findings"}) {
     std::vector<fs::path> files;
@@ -1336,10 +1334,7 @@ TEST_CASE("fuzz: the seed corpus and the saved findings replay without finding")
     std::sort(files.begin(), files.end());
     for(const fs::path& p : files) {
       const std::string failure = replay(read_bytes(p.string()));
-      const std::string name = std::string(sub) + "/" + p.filename().string();
-      const auto bug = seed_bugs.find(p.filename().string());
-      if(bug != seed_bugs.end()) EXPECT_FIXED(bug->second, failure.empty() ? "" : name + ": " + failure);
-      else CHECK_CTX(failure.empty(), name + ": " + failure);
+      CHECK_CTX(failure.empty(), std::string(sub) + "/" + p.filename().string() + ": " + failure);
     }
     (std::string(sub) == "corpus" ? seeds : findings) = files.size();
   }
