@@ -7,7 +7,7 @@
 # sample to a step (setup, order, classify, trace, cut, patches, assemble) and to the function
 # that was running. Run run_benchmark.sh once first (it builds the benchmark).
 #
-#   benchmark/Reeb_graph/profile.sh SPEC [smooth|noisy] [repeats]     e.g. torus:1000000 smooth 3
+#   benchmark/Reeb_graph/profile.sh SPEC [smooth|noisy|pruned] [repeats]     e.g. torus:1000000 smooth 3
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"

@@ -1863,12 +1863,23 @@ int run_profile(const Options& o)
   std::string name;
   Mesh mesh = profile_mesh(o, name);
   std::vector<double> values = height_values(mesh);
-  if(o.profile_function == "noisy") {
-    double A = 0;
+  double A = 0;
+  if(o.profile_function == "noisy" || o.profile_function == "pruned")
     values = noisy_values(mesh, values, o.noise_saddle_ratio, A);
-  }
   Scalar_map f = mesh.add_property_map<Vertex, double>("v:bench_f", 0).first;
   for(Vertex v : vertices(mesh)) f[v] = values[std::size_t(v)];
+  if(o.profile_function == "pruned") {
+    // The noisy f pruned as in the benchmark's pruned runs; the graph is then that of the result.
+    const double eps = (2 * A + 1) * mean_edge_length(mesh);
+    Scalar_map g = mesh.add_property_map<Vertex, double>("v:bench_pruned", 0).first;
+    for(int r = 0; r < o.profile_repeat; ++r) {
+      const double t0 = now_seconds();
+      const CGAL::Scalar_function_simplification what = CGAL::simplify_scalar_function(mesh, f, g, eps);
+      std::cout << "prune " << now_seconds() - t0 << " removed " << what.minima_removed + what.maxima_removed
+                << " passes " << what.passes << std::endl;
+    }
+    for(Vertex v : vertices(mesh)) values[std::size_t(v)] = f[v] = g[v];
+  }
   const Saddle_count sc = count_saddles(mesh, values);
   std::cout << name << ": n=" << num_vertices(mesh) << " faces=" << num_faces(mesh) << " f=" << o.profile_function
             << " s=" << sc.saddles << std::endl;

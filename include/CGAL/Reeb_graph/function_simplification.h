@@ -9,7 +9,6 @@
 
 #include <CGAL/Reeb_graph/height_function.h>
 #include <CGAL/Reeb_graph_traits.h>
-#include <CGAL/Iterator_range.h>
 
 #include <algorithm>
 #include <cmath>
@@ -33,53 +32,54 @@ struct Scalar_function_simplification
 
 namespace Reeb_graph_functions_internal {
 
-// The sweep order of one kind of extremum: the vertex order (simulation of simplicity) for
-// minima, its reverse for maxima.
+// The work is done on the vertices renumbered by rank in the order of f: a sweep is then a
+// loop over the numbers, and the neighbours of a vertex have nearby numbers, which keeps the
+// sweeps in cache (by vertex index, a sweep in the order of f jumps across the whole mesh).
+// `id[r]` is the vertex index of rank r; `f[r]` its current value.
 template <class Less>
 struct Sweep_order
 {
   const std::vector<double>& f;
+  const std::vector<std::size_t>& id;
   Less less;
   bool upward;
   bool operator()(std::size_t a, std::size_t b) const
-  { return upward ? less(f[a], a, f[b], b) : less(f[b], b, f[a], a); }
+  { return upward ? less(f[a], id[a], f[b], id[b]) : less(f[b], id[b], f[a], id[a]); }
 };
 
-// The extrema that are first in the sweep (the vertices in the order `before`) among their
-// neighbours whose persistence (elder rule: the younger of two merging components dies)
-// reaches `threshold`; the oldest extremum of each connected component lives forever.
+// The extrema (of rank-numbered vertices, swept upward for minima, downward for maxima) whose
+// persistence (elder rule: of two merging components, the one of the younger extremum dies)
+// reaches `threshold`; the oldest extremum of each connected component lives forever. The
+// root of each union-find tree is its oldest extremum, the first of its vertices in the sweep.
 // Returns the number of extrema left out.
-template <class Order, class Sweep>
-std::size_t persistent_extrema(const Vertex_adjacency& adj, const Order& before, const Sweep& sweep,
-                               double threshold, std::vector<char>& keep)
+inline std::size_t persistent_extrema(const Vertex_adjacency& adj, const std::vector<double>& f, bool upward,
+                                      double threshold, std::vector<char>& keep)
 {
-  const std::size_t n = adj.size(), none = (std::numeric_limits<std::size_t>::max)();
-  std::vector<std::size_t> parent(n), oldest(n, none);
-  std::vector<char> swept(n, 0);
+  const std::size_t n = adj.size();
+  std::vector<std::size_t> parent(n);
   auto find = [&parent](std::size_t i) {
     while(parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
   };
+  auto older = [upward](std::size_t a, std::size_t b) { return upward ? a < b : a > b; };
   keep.assign(n, 0);
   std::size_t removed = 0;
-  for(std::size_t v : sweep) {
-    parent[v] = v;
-    swept[v] = 1;
-    bool extremum = true;
-    for(std::size_t k = adj.offset[v]; k < adj.offset[v + 1]; ++k) extremum = extremum && !swept[adj.neighbour[k]];
-    if(extremum) { oldest[v] = v; keep[v] = 1; continue; }
+  for(std::size_t step = 0; step < n; ++step) {
+    const std::size_t v = upward ? step : n - 1 - step;
+    std::size_t root = v;   // while v meets no swept neighbour, it is an extremum
     for(std::size_t k = adj.offset[v]; k < adj.offset[v + 1]; ++k) {
       const std::size_t u = adj.neighbour[k];
-      if(!swept[u] || u == v) continue;
-      const std::size_t a = find(u), b = find(v);
-      if(a == b) continue;
-      if(oldest[b] != none) {   // two extrema meet at v: the younger one dies
-        const std::size_t younger = before(oldest[a], oldest[b]) ? oldest[b] : oldest[a];
-        if(std::abs(before.f[v] - before.f[younger]) < threshold) { keep[younger] = 0; ++removed; }
-        oldest[a] = younger == oldest[a] ? oldest[b] : oldest[a];
-      }
-      parent[b] = a;
+      if(!older(u, v)) continue;   // not swept yet (or v itself)
+      const std::size_t a = find(u);
+      if(root == v) { root = a; continue; }
+      if(a == root) continue;
+      const std::size_t elder = older(a, root) ? a : root, younger = elder == a ? root : a;
+      if(std::abs(f[v] - f[younger]) < threshold) { keep[younger] = 0; ++removed; }
+      parent[younger] = elder;
+      root = elder;
     }
+    parent[v] = root;
+    if(root == v) keep[v] = 1;
   }
   return removed;
 }
@@ -219,34 +219,43 @@ simplify_scalar_function(const TriangleMesh& tm, VertexScalarMap f, VertexValueM
       RF::fail(fn, os.str());
     }
   }
-  const RF::Vertex_adjacency adj = RF::vertex_adjacency(tm, vim, n);
   const Traits traits = parameters::choose_parameter<Traits>(parameters::get_parameter(np, internal_np::geom_traits));
   const auto less = traits.less_in_vertex_order_object();
-  const RF::Sweep_order<decltype(less)> up{g, less, true}, down{g, less, false};
+  std::vector<std::size_t> id(n);   // by rank
+  std::iota(id.begin(), id.end(), std::size_t(0));
+  std::sort(id.begin(), id.end(), [&](std::size_t a, std::size_t b) { return less(g[a], a, g[b], b); });
+  std::vector<std::size_t> rank(n);
+  std::vector<double> h(n);          // the values by rank
+  for(std::size_t r = 0; r < n; ++r) {
+    h[r] = g[id[r]];
+    rank[id[r]] = r;
+  }
+  const RF::Vertex_adjacency adj =
+      RF::numbered_vertex_adjacency(tm, [&](auto v) { return rank[static_cast<std::size_t>(get(vim, v))]; }, n);
+  rank = {};
+  const RF::Sweep_order<decltype(less)> up{h, id, less, true}, down{h, id, less, false};
   Scalar_function_simplification result;
   std::vector<char> keep_min, keep_max;
-  std::vector<std::size_t> ascending(n);
-  std::iota(ascending.begin(), ascending.end(), std::size_t(0));
-  std::sort(ascending.begin(), ascending.end(), up);
-  result.minima_removed = RF::persistent_extrema(adj, up, ascending, persistence_threshold, keep_min);
-  result.maxima_removed = RF::persistent_extrema(adj, down, make_range(ascending.rbegin(), ascending.rend()),
-                                                 persistence_threshold, keep_max);
+  result.minima_removed = RF::persistent_extrema(adj, h, true, persistence_threshold, keep_min);
+  result.maxima_removed = RF::persistent_extrema(adj, h, false, persistence_threshold, keep_max);
   // Each pass leaves only kept extrema of its kind but may create extrema of the other kind
   // (a flooded basin's last vertex can become a peak); a few alternations remove them.
   // The visits of a pass are in the order of the new values: reversed, they are the sweep of
   // the next pass.
   const std::size_t max_passes = 100;
   if(result.minima_removed + result.maxima_removed > 0) {
-    std::vector<std::size_t> visited;
+    std::vector<std::size_t> ascending(n), visited;
+    std::iota(ascending.begin(), ascending.end(), std::size_t(0));
     do {
       if(result.passes == max_passes) RF::fail(fn, "the flooding did not converge");
-      RF::flood(adj, keep_min, g, up, ascending, visited);
+      RF::flood(adj, keep_min, h, up, ascending, visited);
       std::reverse(visited.begin(), visited.end());
-      RF::flood(adj, keep_max, g, down, visited, ascending);
+      RF::flood(adj, keep_max, h, down, visited, ascending);
       std::reverse(ascending.begin(), ascending.end());
       result.passes += 2;
     } while(!(RF::only_kept_extrema(adj, keep_min, up) && RF::only_kept_extrema(adj, keep_max, down)));
   }
+  for(std::size_t r = 0; r < n; ++r) g[id[r]] = h[r];
   for(std::size_t i = 0; i < n; ++i) put(simplified, by_index[i], g[i]);
   return result;
 }

@@ -131,18 +131,24 @@ struct Vertex_adjacency
   std::size_t size() const { return offset.empty() ? 0 : offset.size() - 1; }
 };
 
-template <class TriangleMesh, class VertexIndexMap>
-Vertex_adjacency vertex_adjacency(const TriangleMesh& tm, VertexIndexMap vim, std::size_t n)
+// The neighbours of every vertex, the vertices numbered by `number(v)` in [0, n).
+template <class TriangleMesh, class Number>
+Vertex_adjacency numbered_vertex_adjacency(const TriangleMesh& tm, const Number& number, std::size_t n)
 {
   Vertex_adjacency a;
   a.offset.assign(n + 1, 0);
-  for(auto h : halfedges(tm)) ++a.offset[static_cast<std::size_t>(get(vim, target(h, tm))) + 1];
+  for(auto h : halfedges(tm)) ++a.offset[number(target(h, tm)) + 1];
   for(std::size_t i = 0; i < n; ++i) a.offset[i + 1] += a.offset[i];
   a.neighbour.resize(a.offset[n]);
   std::vector<std::size_t> fill(a.offset.begin(), a.offset.end() - 1);
-  for(auto h : halfedges(tm))
-    a.neighbour[fill[static_cast<std::size_t>(get(vim, target(h, tm)))]++] = static_cast<std::size_t>(get(vim, source(h, tm)));
+  for(auto h : halfedges(tm)) a.neighbour[fill[number(target(h, tm))]++] = number(source(h, tm));
   return a;
+}
+
+template <class TriangleMesh, class VertexIndexMap>
+Vertex_adjacency vertex_adjacency(const TriangleMesh& tm, VertexIndexMap vim, std::size_t n)
+{
+  return numbered_vertex_adjacency(tm, [vim](auto v) { return static_cast<std::size_t>(get(vim, v)); }, n);
 }
 
 // The connected components (through edges) of the vertices, by vertex index, numbered in
