@@ -49,6 +49,7 @@
 #endif
 
 #include <malloc.h>
+#include <thread>
 #include <poll.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -130,6 +131,7 @@ struct Options
   std::string profile_function = "smooth";
   int profile_repeat = 3;
   bool profile_cc = false;
+  bool profile_parallel = false;   // a builder with Parallel_if_available_tag
 };
 
 // ------------------------------------------------------------------------------------------
@@ -508,12 +510,13 @@ std::string signature_arcs(const Graph& rg)
   return os.str();
 }
 
+template <class ConcurrencyTag = CGAL::Sequential_tag>
 void job_ours(const Mesh& mesh, Scalar_map f, bool signature, Kv& kv)
 {
   const long base = memory_baseline_kb();
   const double c0 = cpu_seconds();
   const double t0 = now_seconds();
-  CGAL::Reeb_graph_builder<Mesh> builder(mesh);
+  CGAL::Reeb_graph_builder<Mesh, CGAL::Default, ConcurrencyTag> builder(mesh);
   const double t1 = now_seconds();
   Graph rg;
   builder(f, rg);
@@ -856,6 +859,9 @@ struct Summary
   double pruned_eps = std::nan(""), pruned_eps_edges = std::nan("");   // absolute, in mean edge lengths
   std::map<std::string, double> pruned;          // medians: prune, graph, seconds, cpu, peak_kb
   std::map<std::string, std::string> pruned_info; // removed, passes, nodes, arcs, loops
+  // ours with Parallel_if_available_tag (smooth f, built with TBB)
+  std::string par_status = "not run", par_agreement;
+  double par = std::nan(""), par_cpu = std::nan("");
 };
 
 // One scalar function on one mesh (section "functions"): medians over the repeats.
@@ -1014,6 +1020,9 @@ public:
       }
 
       if(spec.saddle_ratio > 0) run_pruned(mesh, f, repeats, c);
+#ifdef CGAL_LINKED_WITH_TBB
+      else if(c.ours_status == "ok") run_parallel(mesh, f, repeats, sig_nodes, sig_arcs, c);
+#endif
 
       // incremental variant
       if(c.ours_status == "ok") {
@@ -1082,6 +1091,27 @@ public:
     std::cout << " [" << fmt(now_seconds() - t_mesh) << " s]" << std::endl;
   }
   const std::vector<Summary>& results() const { return results_; }
+
+  // The same builder with Parallel_if_available_tag: its time, and whether its graph is ours.
+  void run_parallel(const Mesh& mesh, Scalar_map f, int repeats, const std::string& sig_nodes,
+                    const std::string& sig_arcs, Summary& c)
+  {
+    std::vector<double> t, tc;
+    c.par_status = "ok";
+    for(int r = 0; r < repeats; ++r) {
+      Child_result res = run_in_child([&](Kv& kv) { job_ours<CGAL::Parallel_if_available_tag>(mesh, f, r == 0, kv); },
+                                      opt_.ours_budget, opt_.mem_limit_gb);
+      raw_.row(c, "ours-parallel", r, res, "cpu=" + res.str("cpu"));
+      if(res.status != "ok") { c.par_status = res.status; return; }
+      t.push_back(res.num("seconds"));
+      tc.push_back(res.num("cpu"));
+      if(r == 0)
+        c.par_agreement = res.str("sig_nodes") == sig_nodes && res.str("sig_arcs") == sig_arcs ? "same graph" : "DIFFERENT graph";
+      if(enough_runs(res.num("seconds"), int(t.size()))) break;
+    }
+    c.par = median(t);
+    c.par_cpu = median(tc);
+  }
 
   // Pruning threshold: the peak-to-peak amplitude of the noise, plus one mean edge length of
   // the smooth height's own variation, so that only the noise's extrema go.
@@ -1373,6 +1403,31 @@ void write_pruned_section(std::ostream& out, const std::vector<Summary>& rs)
       << rows.str() << "\n";
 }
 
+// Section: the builder with Parallel_if_available_tag next to the sequential one (smooth f).
+void write_parallel_section(std::ostream& out, const std::vector<Summary>& rs)
+{
+  std::ostringstream rows;
+  std::vector<double> speedups;
+  for(const Summary& c : rs) {
+    if(c.par_status == "not run") continue;
+    rows << "| " << c.mesh << " | " << c.n << " | " << fmt_ms(c.ours.at("seconds")) << " | ";
+    if(c.par_status != "ok") { rows << c.par_status << " | | | | |\n"; continue; }
+    const double speedup = c.ours.at("seconds") / c.par;
+    if(c.n >= 10000) speedups.push_back(speedup);
+    rows << "**" << fmt_ms(c.par) << "** | " << fmt_ms(c.par_cpu) << " | " << fmt(speedup) << " | "
+         << ratio(c.par, c.cc) << " | " << c.par_agreement << " |\n";
+  }
+  if(rows.str().empty()) return;
+  out << "## Parallel builder (smooth f)\n\n"
+         "`Reeb_graph_builder<Mesh, Default, Parallel_if_available_tag>` (TBB: vertex classification and contour tracing "
+         "in parallel, the copy of the mesh for the cut beside the validation) against the sequential builder, medians "
+         "of forked repeats on this machine's " << std::thread::hardware_concurrency() << " cores. Median speedup over "
+      << speedups.size() << " meshes with n ≥ 10k: " << fmt(median(speedups)) << "×.\n\n"
+         "| mesh | n | sequential | **parallel** | parallel cpu | speedup | parallel / cc | graph |\n"
+         "|---|--:|--:|--:|--:|--:|--:|---|\n"
+      << rows.str() << "\n";
+}
+
 void write_graph_sections(std::ostream& out, const std::vector<Summary>& rs, const Options& opt)
 {
   // Targets.
@@ -1629,7 +1684,7 @@ void write_table(const std::vector<Summary>& rs, const std::vector<Function_summ
   out << "Generated by `benchmark/Reeb_graph/run_benchmark.sh" << (opt.quick ? " --quick" : "") << "` ("
       << "library revision " << revision << "), on " << env << "; the run took " << fmt(wall) << " s.\n\n";
   out << "Times are medians over the repeats (each repeat in its own forked process), in milliseconds. "
-         "*ours* = `Reeb_graph_builder` construction (setup: validation; a `Surface_mesh` is read in place) "
+         "*ours* = `Reeb_graph_builder` construction (setup: validation, and the copy of the mesh that the call cuts; a `Surface_mesh` is read in place) "
          "+ its call = what `compute_reeb_graph` does; *cc* = one `PMP::connected_components` on the input mesh; "
          "*incr* = the paper's incremental variant (our steps without *patches*, plus max(s,1) connected-components "
          "passes over the cut mesh; `~` = extrapolated from the passes done in "
@@ -1639,6 +1694,7 @@ void write_table(const std::vector<Summary>& rs, const std::vector<Function_summ
 
   if(!rs.empty()) write_graph_sections(out, rs, opt);
   write_pruned_section(out, rs);
+  write_parallel_section(out, rs);
   write_function_section(out, fs, opt);
   write_frames_section(out, fr);
 }
@@ -1858,6 +1914,8 @@ Mesh profile_mesh(const Options& o, std::string& name)
   return m;
 }
 
+template <class ConcurrencyTag> void profile_builder(const Options& o, const Mesh& mesh, Scalar_map f);
+
 int run_profile(const Options& o)
 {
   std::string name;
@@ -1897,9 +1955,17 @@ int run_profile(const Options& o)
       std::cout << "cc on a copy: " << kc.os.str().substr(0, 80) << std::endl;
     }
   }
+  if(o.profile_parallel) profile_builder<CGAL::Parallel_if_available_tag>(o, mesh, f);
+  else profile_builder<CGAL::Sequential_tag>(o, mesh, f);
+  return 0;
+}
+
+template <class ConcurrencyTag>
+void profile_builder(const Options& o, const Mesh& mesh, Scalar_map f)
+{
   for(int r = 0; r < o.profile_repeat; ++r) {
     const double t0 = now_seconds();
-    CGAL::Reeb_graph_builder<Mesh> builder(mesh);
+    CGAL::Reeb_graph_builder<Mesh, CGAL::Default, ConcurrencyTag> builder(mesh);
     const double t1 = now_seconds();
     Graph rg;
     builder(f, rg);
@@ -1925,7 +1991,6 @@ int run_profile(const Options& o)
               << " cut " << st.cut << " patches " << st.patches << " assemble " << st.assemble << " total " << t2 - t0
               << " L " << builder.critical_contour_length() << " nodes " << num_vertices(rg) << std::endl;
   }
-  return 0;
 }
 
 // The section "graph": the torus series, the s-series, the Loop series and the real meshes.
@@ -2076,6 +2141,7 @@ int main(int argc, char** argv)
     else if(a == "--function") opt.profile_function = value();
     else if(a == "--repeat") opt.profile_repeat = std::atoi(value().c_str());
     else if(a == "--profile-cc") opt.profile_cc = true;
+    else if(a == "--parallel") opt.profile_parallel = true;
     else if(a == "--sections") opt.sections = parse_sections(value());
     else if(a == "--function-budget") opt.function_budget = std::atof(value().c_str());
     else if(a == "--frames") opt.frames = std::max(1, std::atoi(value().c_str()));
@@ -2084,7 +2150,7 @@ int main(int argc, char** argv)
                 << " [--quick] [--out DIR] [--data DIR] [--no-vtk] [--only SUBSTRING] [--max-n N] [--vtk-budget S]"
                    " [--incremental-budget S] [--mem-limit-gb G] [--max-L L]\n"
                    "         [--sections graph,functions,frames] [--function-budget S] [--frames K]\n       "
-                << argv[0] << " --profile torus:N|loop:NAME:LEVELS|FILE [--function smooth|noisy] [--repeat K]\n";
+                << argv[0] << " --profile torus:N|loop:NAME:LEVELS|FILE [--function smooth|noisy|pruned] [--repeat K] [--profile-cc] [--parallel]\n";
       return 2;
     }
   }

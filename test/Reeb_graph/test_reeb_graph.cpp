@@ -283,15 +283,32 @@ TEST_CASE("parallel classification and tracing give the sequential result, bit f
       Graph sequential;
       CGAL::compute_reeb_graph(m, f, sequential);
       const std::string expected = dump(sequential);
-      CGAL::Reeb_graph_builder<Mesh, CGAL::Default, CGAL::Parallel_if_available_tag> builder(m);
+      // A new builder copies the mesh for its cut beside the validation; a reused one undoes its cut.
+      CGAL::Reeb_graph_builder<Mesh, CGAL::Default, CGAL::Parallel_if_available_tag> reused(m);
       for(int run = 0; run < 8; ++run) {
-        Graph parallel;
-        builder(f, parallel);
-        CHECK(dump(parallel) == expected);
+        Graph fresh, again;
+        CGAL::Reeb_graph_builder<Mesh, CGAL::Default, CGAL::Parallel_if_available_tag>{m}(f, fresh);
+        reused(f, again);
+        CHECK(dump(fresh) == expected);
+        CHECK(dump(again) == expected);
       }
       m.remove_property_map(f);
     }
   }
+  // The validation runs beside that copy: its error comes out as in the sequential builder.
+  Mesh bowtie;
+  std::vector<Mesh::Vertex_index> v;
+  typedef test_meshes::Point Point;
+  for(const Point& p : {Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(-1, 0, 0), Point(-1, -1, 0)})
+    v.push_back(bowtie.add_vertex(p));
+  bowtie.add_face(v[0], v[1], v[2]);
+  bowtie.add_face(v[0], v[3], v[4]);
+  std::string sequential_error, parallel_error;
+  try { CGAL::Reeb_graph_builder<Mesh> b(bowtie); } catch(const CGAL::Reeb_graph_error& e) { sequential_error = e.what(); }
+  try { CGAL::Reeb_graph_builder<Mesh, CGAL::Default, CGAL::Parallel_if_available_tag> b(bowtie); }
+  catch(const CGAL::Reeb_graph_error& e) { parallel_error = e.what(); }
+  CHECK(sequential_error == "vertex 0 is not manifold (its faces form several fans)");
+  CHECK(parallel_error == sequential_error);
 }
 
 // Halfedge by halfedge, vertex and face by vertex and face: the same mesh, points included.

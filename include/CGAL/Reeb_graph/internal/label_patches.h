@@ -10,10 +10,28 @@
 #include <CGAL/Reeb_graph/internal/cut_along_contours.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 
+#include <boost/property_map/property_map.hpp>
+
 #include <cstddef>
 
 namespace CGAL {
 namespace Reeb_graph_internal {
+
+// The contour edges, for the search of the patches. They were all added by the cut, after the
+// edges of the input: the index test settles most edges at no cost, which halves the price of
+// the constraint in PMP::connected_components (a lookup in the bits of "e:contour" for each of
+// the six million halfedges of a 1M-vertex mesh).
+template <class Point_3>
+struct Contour_edge_map
+{
+  typedef typename Cut_mesh<Point_3>::Mesh::Edge_index key_type;
+  typedef bool value_type;
+  typedef bool reference;
+  typedef boost::readable_property_map_tag category;
+  const Cut_mesh<Point_3>* cut;
+  friend bool get(const Contour_edge_map& m, key_type e)
+  { return std::size_t(e) >= m.cut->input_edges && m.cut->is_contour[e]; }
+};
 
 // Fills the face property "f:patch" of the cut mesh and returns the number of patches.
 template <class Point_3>
@@ -22,7 +40,7 @@ std::size_t label_patches(Cut_mesh<Point_3>& cut)
   typedef typename Cut_mesh<Point_3>::Mesh Mesh;
   auto patch = cut.mesh.template add_property_map<typename Mesh::Face_index, std::size_t>("f:patch", 0).first;
   return Polygon_mesh_processing::connected_components(
-      cut.mesh, patch, parameters::edge_is_constrained_map(cut.is_contour));
+      cut.mesh, patch, parameters::edge_is_constrained_map(Contour_edge_map<Point_3>{&cut}));
 }
 
 } // namespace Reeb_graph_internal
