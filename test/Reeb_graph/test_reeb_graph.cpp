@@ -283,7 +283,7 @@ TEST_CASE("parallel classification and tracing give the sequential result, bit f
       Graph sequential;
       CGAL::compute_reeb_graph(m, f, sequential);
       const std::string expected = dump(sequential);
-      // A new builder copies the mesh for its cut beside the validation; a reused one undoes its cut.
+      // New builders, and one reused builder that undoes its previous cut.
       CGAL::Reeb_graph_builder<Mesh, CGAL::Default, CGAL::Parallel_if_available_tag> reused(m);
       for(int run = 0; run < 8; ++run) {
         Graph fresh, again;
@@ -295,7 +295,7 @@ TEST_CASE("parallel classification and tracing give the sequential result, bit f
       m.remove_property_map(f);
     }
   }
-  // The validation runs beside that copy: its error comes out as in the sequential builder.
+  // The parallel builder validates its input as the sequential one does.
   Mesh bowtie;
   std::vector<Mesh::Vertex_index> v;
   typedef test_meshes::Point Point;

@@ -14,7 +14,6 @@
 #include <CGAL/Reeb_graph/internal/cut_along_contours.h>
 #include <CGAL/Reeb_graph/internal/label_patches.h>
 #include <CGAL/Reeb_graph/internal/assemble_reeb_graph.h>
-#include <CGAL/Reeb_graph/internal/parallel.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -54,11 +53,11 @@ struct Reeb_graph_step_times
 \ingroup PkgReebGraphRef
 
 Computes Reeb graphs of scalar functions on one triangle mesh. The work that depends on the
-mesh only is done once, in the constructor: validation, a private copy of the mesh unless it
-is a `Surface_mesh<Point_3>` read through its own points and indices (which is then read in
-place), and the copy of the mesh that the first call cuts (beside the validation with TBB).
-Each call classifies the vertices, traces the critical contours, cuts the copy along them and
-assembles the graph; the next call undoes that cut, which costs what the cut cost. This is the tool for time-varying functions; `compute_reeb_graph()`
+mesh only is done once, in the constructor: validation, and a private copy of the mesh unless
+it is a `Surface_mesh<Point_3>` read through its own points and indices, which is then read in
+place. Each call classifies the vertices, traces the critical contours, copies the mesh into
+the cut mesh (whose buffers are kept from one call to the next), cuts it along the contours
+and assembles the graph. This is the tool for time-varying functions; `compute_reeb_graph()`
 is one call of it.
 
 \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
@@ -98,9 +97,7 @@ public:
     : traits_(parameters::choose_parameter<Traits>(parameters::get_parameter(np, internal_np::geom_traits)))
   {
     prepare_input(tm, np);
-    // The copy that the first call cuts is made now, beside the validation with TBB.
-    Reeb_graph_internal::invoke_both<ConcurrencyTag>([this] { check_manifold_vertices(); },
-                                                   [this] { Reeb_graph_internal::copy_for_cut(base(), cut_); });
+    check_manifold_vertices();
   }
 
   /*!

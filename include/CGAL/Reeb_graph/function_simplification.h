@@ -238,25 +238,26 @@ simplify_scalar_function(const TriangleMesh& tm, VertexScalarMap f, VertexValueM
   std::vector<char> keep_min, keep_max;
   result.minima_removed = RF::persistent_extrema(adj, h, true, persistence_threshold, keep_min);
   result.maxima_removed = RF::persistent_extrema(adj, h, false, persistence_threshold, keep_max);
-  // Each pass leaves only kept extrema of its kind but may create extrema of the other kind
-  // (a flooded basin's last vertex can become a peak); a few alternations remove them.
-  // The visits of a pass are in the order of the new values: reversed, they are the sweep of
-  // the next pass.
+  // Each pass leaves only the kept extrema of its kind but may create extrema of the other
+  // kind (a flooded basin's last vertex can become a peak): the kinds alternate until both are
+  // right, the kind of the next pass checked first. The visits of a pass are in the order of
+  // the new values: reversed, they are the sweep of the next pass.
   const std::size_t max_passes = 100;
   if(result.minima_removed + result.maxima_removed > 0) {
-    std::vector<std::size_t> ascending(n), visited;
-    std::iota(ascending.begin(), ascending.end(), std::size_t(0));
+    std::vector<std::size_t> sweep(n), visited;
+    std::iota(sweep.begin(), sweep.end(), std::size_t(0));
+    bool upward = true;
     do {
       if(result.passes == max_passes) RF::fail(fn, "the flooding did not converge");
-      RF::flood(adj, keep_min, h, up, ascending, visited);
+      RF::flood(adj, upward ? keep_min : keep_max, h, upward ? up : down, sweep, visited);
       std::reverse(visited.begin(), visited.end());
-      RF::flood(adj, keep_max, h, down, visited, ascending);
-      std::reverse(ascending.begin(), ascending.end());
-      result.passes += 2;
-    } while(!(RF::only_kept_extrema(adj, keep_min, up) && RF::only_kept_extrema(adj, keep_max, down)));
+      sweep.swap(visited);
+      upward = !upward;
+      ++result.passes;
+    } while(!(RF::only_kept_extrema(adj, upward ? keep_min : keep_max, upward ? up : down) &&
+              RF::only_kept_extrema(adj, upward ? keep_max : keep_min, upward ? down : up)));
   }
-  for(std::size_t r = 0; r < n; ++r) g[id[r]] = h[r];
-  for(std::size_t i = 0; i < n; ++i) put(simplified, by_index[i], g[i]);
+  for(std::size_t r = 0; r < n; ++r) put(simplified, by_index[id[r]], h[r]);
   return result;
 }
 

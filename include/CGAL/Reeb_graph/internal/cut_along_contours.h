@@ -52,18 +52,6 @@ struct Cut_mesh
   }
 };
 
-// Makes `cut` an uncut copy of `input`, with room for the elements of a cut that crosses one
-// edge per 16 vertices (untouched room costs no memory); a longer cut grows the buffers once.
-template <class Point_3>
-void copy_for_cut(const Surface_mesh<Point_3>& input, Cut_mesh<Point_3>& cut)
-{
-  const std::size_t extra = num_vertices(input) / 16 + 64;
-  copy_surface_mesh(input, cut.mesh, [&input](typename Surface_mesh<Point_3>::Vertex_index v) { return input.point(v); },
-                    extra, 3 * extra, 2 * extra);
-  cut.split_faces.clear();
-  cut.cut_of = &input;
-}
-
 template <class Traits, class Order>
 class Contour_cutter
 {
@@ -89,19 +77,24 @@ public:
   Contour_cutter(const Mesh& input, const Order& order, const Traits& traits)
     : input_(input), order_(order), traits_(traits) {}
 
-  // `cut` starts as the cut of the previous call with that cut undone (or as a copy of the
-  // input made by `copy_for_cut()`); its buffers are reused between calls.
+  // `cut` starts as a copy of the input mesh, or as the cut of the previous call with that cut
+  // undone; its buffers are reused between calls.
   void operator()(const std::vector<Critical_contour<Mesh> >& contours, Cut& cut)
   {
-    if(cut.cut_of != &input_) copy_for_cut(input_, cut);
-    undo_cut(cut);
     // Each crossing adds a vertex and an edge, and (with the triangulation of the pieces) about
     // two faces and two more edges: room for them is made once.
     std::size_t crossings = 0;
     for(const auto& c : contours) crossings += c.crossed.size();
-    cut.mesh.reserve(typename Mesh::size_type(num_vertices(input_) + crossings),
-                     typename Mesh::size_type(num_edges(input_) + 3 * crossings + contours.size()),
-                     typename Mesh::size_type(num_faces(input_) + 2 * crossings + contours.size()));
+    const std::size_t extra_edges = 3 * crossings + contours.size(), extra_faces = 2 * crossings + contours.size();
+    if(cut.cut_of == &input_) {
+      undo_cut(cut);
+      cut.mesh.reserve(typename Mesh::size_type(num_vertices(input_) + crossings),
+                       typename Mesh::size_type(num_edges(input_) + extra_edges),
+                       typename Mesh::size_type(num_faces(input_) + extra_faces));
+    } else {
+      copy_surface_mesh(input_, cut.mesh, [this](vertex_descriptor v) { return input_.point(v); },
+                        crossings, extra_edges, extra_faces);
+    }
     cut.cut_of = nullptr;
     cut.split_faces.clear();
     cut.input_vertices = num_vertices(input_);

@@ -18,9 +18,8 @@ namespace CGAL {
 namespace Reeb_graph_internal {
 
 // The contour edges, for the search of the patches. They were all added by the cut, after the
-// edges of the input: the index test settles most edges at no cost, which halves the price of
-// the constraint in PMP::connected_components (a lookup in the bits of "e:contour" for each of
-// the six million halfedges of a 1M-vertex mesh).
+// edges of the input, so the index settles almost every edge without a look at the bits of
+// "e:contour" (PMP::connected_components asks once per halfedge).
 template <class Point_3>
 struct Contour_edge_map
 {

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Reeb_graph developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// What the package runs in parallel: independent work per index, and two independent tasks.
+// The one loop the package runs in parallel: independent work per index.
 
 #ifndef CGAL_REEB_GRAPH_INTERNAL_PARALLEL_H
 #define CGAL_REEB_GRAPH_INTERNAL_PARALLEL_H
@@ -14,7 +14,6 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_invoke.h>
 #endif
 
 namespace CGAL {
@@ -37,20 +36,6 @@ void for_each_index(std::size_t n, const Work& work)
                 "Parallel_tag needs TBB (define CGAL_LINKED_WITH_TBB and link TBB::tbb)");
 #endif
   for(std::size_t i = 0; i < n; ++i) work(i);
-}
-
-// Runs a() and b(), side by side with TBB as above, else one after the other.
-template <class ConcurrencyTag, class A, class B>
-void invoke_both(const A& a, const B& b)
-{
-#ifdef CGAL_LINKED_WITH_TBB
-  if constexpr(!std::is_same<ConcurrencyTag, Sequential_tag>::value) {
-    tbb::parallel_invoke(a, b);
-    return;
-  }
-#endif
-  a();
-  b();
 }
 
 } // namespace Reeb_graph_internal
