@@ -27,6 +27,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Reeb_graph.h>
 #include <CGAL/Reeb_graph/IO/read_mesh.h>
+#include <CGAL/Reeb_graph/function_simplification.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 
 #include "reference_reeb_graph.h"
@@ -327,6 +328,36 @@ std::size_t first_non_finite(const std::vector<double>& values)
   return values.size();
 }
 
+// simplify_scalar_function at 1/16 to 7/16 of the range of f (by input size)
+// keeps exactly the minima and maxima it does not report as removed, with finite values, and
+// its result has a Reeb graph.
+template <class FunctionMap>
+void check_pruning(Mesh& mesh, FunctionMap fmap, const Graph& rg, std::size_t size)
+{
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for(Vertex v : mesh.vertices()) { low = (std::min)(low, fmap[v]); high = (std::max)(high, fmap[v]); }
+  const double eps = (high - low) * double(1 + size % 7) / 16;
+  if(!std::isfinite(eps)) return;
+  auto g = mesh.add_property_map<Vertex, double>("v:fuzz_pruned", 0.).first;
+  const CGAL::Scalar_function_simplification what = CGAL::simplify_scalar_function(mesh, fmap, g, eps);
+  for(Vertex v : mesh.vertices()) FUZZ_CHECK(std::isfinite(g[v]), "pruning made vertex " << std::size_t(v) << " not finite");
+  Graph pruned;
+  CGAL::compute_reeb_graph(mesh, g, pruned);
+  auto count = [](const Graph& graph, CGAL::Critical_point_type type) {
+    std::size_t k = 0;
+    for(auto v : CGAL::make_range(vertices(graph))) k += graph[v].type == type;
+    return k;
+  };
+  const std::size_t minima = count(rg, CGAL::Critical_point_type::minimum);
+  const std::size_t maxima = count(rg, CGAL::Critical_point_type::maximum);
+  FUZZ_CHECK(count(pruned, CGAL::Critical_point_type::minimum) + what.minima_removed == minima &&
+             count(pruned, CGAL::Critical_point_type::maximum) + what.maxima_removed == maxima,
+             "pruning at " << eps << " reports " << what.minima_removed << " minima and " << what.maxima_removed
+             << " maxima removed of " << minima << " and " << maxima << ", the graph of its result has "
+             << count(pruned, CGAL::Critical_point_type::minimum) << " and "
+             << count(pruned, CGAL::Critical_point_type::maximum));
+}
+
 // Direct mode: the soup of an OFF file goes into a Surface_mesh through add_face() as it is,
 // without the reader's repair (faces add_face() refuses are left out). The mesh may have
 // polygons, isolated vertices and non-manifold vertices (fans joined through their border
@@ -490,6 +521,7 @@ void run(const uint8_t* data, std::size_t size)
   builder(fmap, rg2);
   const reference::Labelled_multigraph g1 = labelled(rg), g2 = labelled(rg2);
   FUZZ_CHECK(g1 == g2, "the saddle processing order changes the graph: " << reference::first_difference(g1, g2));
+  check_pruning(mesh, fmap, rg, size);
 }
 
 } // namespace fuzz_reeb_graph
