@@ -350,12 +350,12 @@ void check_pruning(Mesh& mesh, FunctionMap fmap, const Graph& rg, std::size_t si
   };
   const std::size_t minima = count(rg, CGAL::Critical_point_type::minimum);
   const std::size_t maxima = count(rg, CGAL::Critical_point_type::maximum);
-  FUZZ_CHECK(count(pruned, CGAL::Critical_point_type::minimum) + what.minima_removed == minima &&
-             count(pruned, CGAL::Critical_point_type::maximum) + what.maxima_removed == maxima,
+  const std::size_t minima_left = count(pruned, CGAL::Critical_point_type::minimum);
+  const std::size_t maxima_left = count(pruned, CGAL::Critical_point_type::maximum);
+  FUZZ_CHECK(minima_left + what.minima_removed == minima && maxima_left + what.maxima_removed == maxima,
              "pruning at " << eps << " reports " << what.minima_removed << " minima and " << what.maxima_removed
              << " maxima removed of " << minima << " and " << maxima << ", the graph of its result has "
-             << count(pruned, CGAL::Critical_point_type::minimum) << " and "
-             << count(pruned, CGAL::Critical_point_type::maximum));
+             << minima_left << " and " << maxima_left);
 }
 
 // Direct mode: the soup of an OFF file goes into a Surface_mesh through add_face() as it is,
