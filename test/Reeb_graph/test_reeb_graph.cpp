@@ -421,6 +421,62 @@ TEST_CASE("cut mesh: valid, triangles only, one patch per arc")
   m.remove_property_map(f);
 }
 
+// The graph is assembled from the cut of a part of the mesh and the components of the rest;
+// the whole cut mesh is made afterwards. Its patches must be exactly the connected components
+// of the whole cut across non-contour edges, and the arc of every vertex the arc of its faces.
+void check_patches_of_whole_cut(Mesh& m, const std::vector<double>& values, const std::string& what)
+{
+  auto f = function_map(m, values);
+  CGAL::Reeb_graph_builder<Mesh> builder(m);
+  Graph rg;
+  std::vector<std::size_t> arc_of_vertex;
+  for(int repeat = 0; repeat < 2; ++repeat) {   // a fresh builder, then one that reuses its buffers
+    builder(f, rg);
+    arc_of_vertex.clear();
+    for(std::size_t i = 0; i < num_vertices(m); ++i) arc_of_vertex.push_back(builder.arc_of_vertex(i));
+    const auto& cut = builder.cut_mesh();
+    CHECK_CTX(CGAL::is_valid_polygon_mesh(cut), what);
+    const auto is_contour = builder.cut().is_contour;
+    std::vector<std::size_t> component(num_faces(cut));
+    const std::size_t components = CGAL::Polygon_mesh_processing::connected_components(
+        cut, CGAL::make_property_map(component), CGAL::parameters::edge_is_constrained_map(is_contour));
+    CHECK_CTX(components == builder.number_of_cut_patches(), what);
+    std::map<std::size_t, std::size_t> patch_of_component, component_of_patch;
+    bool bijection = true;
+    for(auto fc : faces(cut)) {
+      const std::size_t c = component[std::size_t(fc)], p = builder.cut_patch_of_face(fc);
+      bijection = bijection && patch_of_component.emplace(c, p).first->second == p &&
+                  component_of_patch.emplace(p, c).first->second == c;
+    }
+    CHECK_CTX(bijection, what);
+    bool same_arc = true;
+    for(auto v : vertices(cut)) {
+      if(std::size_t(v) >= num_vertices(m) || arc_of_vertex[v] == CGAL::no_reeb_arc) continue;
+      for(auto h : CGAL::halfedges_around_target(halfedge(v, cut), cut))
+        if(!is_border(h, cut)) same_arc = same_arc && builder.arc_of_face(face(h, cut)) == arc_of_vertex[v];
+    }
+    CHECK_CTX(same_arc, what);
+  }
+  m.remove_property_map(f);
+}
+
+TEST_CASE("cut of a part: the patches are the components of the whole cut mesh")
+{
+  using namespace test_meshes;
+  struct Case { std::string name; Mesh mesh; };
+  std::vector<Case> cases;
+  cases.push_back({"genus 3", genus_surface(3, 2)});
+  cases.push_back({"torus", torus(40, 24)});
+  cases.push_back({"disk with holes", disk_with_holes(3, 6)});
+  cases.push_back({"open cylinder", open_cylinder(24, 12)});
+  cases.push_back({"two components", several_components({torus(16, 10), icosphere(2)})});
+  for(Case& c : cases)
+    for(unsigned seed = 0; seed < 4; ++seed) {
+      const auto values = seed == 0 ? height_values(c.mesh, 0.1, 0.2, 1) : random_values(c.mesh, seed);
+      check_patches_of_whole_cut(c.mesh, values, c.name + ", seed " + std::to_string(seed));
+    }
+}
+
 TEST_CASE("shared meshes: reference agreement (height + 20 random fields) up to 10k vertices")
 {
   const std::string dir = test_harness::shared_mesh_dir();

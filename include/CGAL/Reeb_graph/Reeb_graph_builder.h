@@ -24,6 +24,8 @@
 #include <chrono>
 #include <random>
 #include <cstddef>
+#include <functional>
+#include <memory>
 #include <sstream>
 #include <type_traits>
 #include <vector>
@@ -112,7 +114,8 @@ public:
   {
     typedef typename boost::property_traits<VertexScalarMap>::value_type Value;
     typedef Reeb_graph_internal::Vertex_order<Value, Traits> Order;
-    Order order;
+    const auto order_ptr = std::make_shared<Order>();
+    Order& order = *order_ptr;
     auto t = std::chrono::steady_clock::now();
     auto lap = [&t](double& slot) {
       const auto now = std::chrono::steady_clock::now();
@@ -131,13 +134,20 @@ public:
               [&order](std::size_t a, std::size_t b) { return order.less(a, b); });
     trace_contours(order);
     lap(times_.trace);
-    Reeb_graph_internal::Contour_cutter<Traits, Order>(base(), order, traits_)(contours_, cut_);
+    critical_.clear();
+    for(std::size_t v = 0; v < classes_.size(); ++v)
+      if(!classes_[v].isolated && classes_[v].type != Critical_point_type::regular) critical_.push_back(v);
+    Reeb_graph_internal::Contour_cutter<Traits, Order>(base(), order, traits_).cut_part(contours_, critical_, part_);
     lap(times_.cut);
-    const std::size_t patches = Reeb_graph_internal::label_patches(cut_);
+    const std::size_t patches = Reeb_graph_internal::label_patches(base(), part_, outside_);
     lap(times_.patches);
     assembly_ = Reeb_graph_internal::Reeb_graph_assembler<Traits, Order, input_vertex_descriptor>(
-        cut_, patches, order, classes_, contours_, input_vertex_, traits_)(rg);
+        part_, patches, order, classes_, contours_, input_vertex_, traits_)(rg);
     lap(times_.assemble);
+    make_whole_cut_ = [order_ptr](const Reeb_graph_builder& b) {
+      Reeb_graph_internal::Contour_cutter<Traits, Order>(b.base(), *order_ptr, b.traits_).cut_whole_mesh(b.contours_, b.whole_);
+      Reeb_graph_internal::copy_patch_labels(b.part_, b.outside_, b.whole_);
+    };
   }
 
   /// Makes the next computations trace the saddles in a pseudo-random order drawn from
@@ -156,26 +166,35 @@ public:
 
   /// The mesh of the last computation cut along its critical loops, with the face property
   /// `"f:patch"` (the patch of each face, before the merge of patches through saddles that are
-  /// not nodes) and the edge property `"e:contour"`.
-  const Cut_mesh& cut_mesh() const { return cut_.mesh; }
+  /// not nodes) and the edge property `"e:contour"`. The graph needs only the cut of a part of
+  /// the mesh (around the contours and the critical points): the whole cut is made on the first
+  /// call after a computation (or of `arc_of_face()`), which makes that call not thread-safe.
+  const Cut_mesh& cut_mesh() const { return whole_cut().mesh; }
   /// The arc (its `patch` id) of every face of `cut_mesh()`.
   std::size_t arc_of_face(typename Cut_mesh::Face_index f) const
-  { return assembly_.arc_of_patch[patch_map()[f]]; }
+  { return assembly_.arc_of_patch[patch_map(whole_cut())[f]]; }
   /// The arc (its `patch` id) an input vertex lies in, or `no_reeb_arc` for nodes and
   /// vertices on no face.
   std::size_t arc_of_vertex(std::size_t i) const
   {
     if(assembly_.node_of_vertex[i] != Reeb_graph_internal::none || classes_[i].isolated) return no_reeb_arc;
-    const auto h = halfedge(vertex_descriptor(i), cut_.mesh);
-    const auto h_face = is_border(h, cut_.mesh) ? opposite(next(h, cut_.mesh), cut_.mesh) : h;
-    return arc_of_face(face(h_face, cut_.mesh));
+    // A face around the vertex: one of the input outside the cut part, or a piece of the part.
+    if(!part_.part_vertices.contains(i)) {
+      const auto h = halfedge(vertex_descriptor(typename Cut_mesh::size_type(i)), base());
+      const auto h_face = is_border(h, base()) ? opposite(next(h, base()), base()) : h;
+      return assembly_.arc_of_patch[outside_.patch_of_input_face(face(h_face, base()))];
+    }
+    const Cut_mesh& m = part_.mesh;
+    const auto h = halfedge(part_.vertex_of_input(i), m);
+    const auto h_face = is_border(h, m) ? opposite(next(h, m), m) : h;
+    return assembly_.arc_of_patch[patch_map(part_)[face(h_face, m)]];
   }
   /// \cond SKIP_IN_MANUAL
   // Intermediate results, for the segmentation and the hierarchy.
   const Reeb_graph_internal::Assembly& assembly() const { return assembly_; }
-  const Reeb_graph_internal::Cut_mesh<Point_3>& cut() const { return cut_; }
+  const Reeb_graph_internal::Cut_mesh<Point_3>& cut() const { return whole_cut(); }
   std::size_t number_of_cut_patches() const { return assembly_.patch_ends.size(); }
-  std::size_t cut_patch_of_face(typename Cut_mesh::Face_index f) const { return patch_map()[f]; }
+  std::size_t cut_patch_of_face(typename Cut_mesh::Face_index f) const { return patch_map(whole_cut())[f]; }
   /// \endcond
 
   /// The time of each step of the last computation.
@@ -187,8 +206,8 @@ public:
   std::vector<Point_3> critical_contour_polyline(std::size_t i) const
   {
     const auto& c = contours_[i];
-    std::vector<Point_3> poly{cut_.mesh.point(vertex_descriptor(c.saddle))};
-    for(auto x : cut_.contour_vertices[i]) poly.push_back(cut_.mesh.point(x));
+    std::vector<Point_3> poly{base().point(vertex_descriptor(typename Cut_mesh::size_type(c.saddle)))};
+    for(auto x : part_.contour_vertices[i]) poly.push_back(part_.mesh.point(x));
     if(c.closed) poly.push_back(poly.front());
     return poly;
   }
@@ -201,7 +220,7 @@ public:
   /// and upper vertex (input indices) of each crossed edge, and the parameter `t` of the
   /// crossing point `(1 - t) * lower + t * upper` (paper, section 4.1).
   const std::vector<typename Reeb_graph_internal::Cut_mesh<Point_3>::Edge_crossing>&
-  critical_contour_crossings(std::size_t i) const { return cut_.contour_crossings[i]; }
+  critical_contour_crossings(std::size_t i) const { return part_.contour_crossings[i]; }
 
   /// Total number of edges crossed by the critical contours of the last computation.
   std::size_t critical_contour_length() const
@@ -335,8 +354,18 @@ private:
     return saddles;
   }
 
-  typename Cut_mesh::template Property_map<typename Cut_mesh::Face_index, std::size_t> patch_map() const
-  { return cut_.mesh.template property_map<typename Cut_mesh::Face_index, std::size_t>("f:patch").first; }
+  static typename Cut_mesh::template Property_map<typename Cut_mesh::Face_index, std::size_t>
+  patch_map(const Reeb_graph_internal::Cut_mesh<Point_3>& cut)
+  { return cut.mesh.template property_map<typename Cut_mesh::Face_index, std::size_t>("f:patch").first; }
+
+  const Reeb_graph_internal::Cut_mesh<Point_3>& whole_cut() const
+  {
+    if(make_whole_cut_) {
+      make_whole_cut_(*this);
+      make_whole_cut_ = nullptr;
+    }
+    return whole_;
+  }
 
   Traits traits_;
   std::vector<input_vertex_descriptor> input_vertex_;
@@ -344,7 +373,12 @@ private:
   Cut_mesh own_copy_;
   std::vector<Reeb_graph_internal::Vertex_class> classes_;
   std::vector<Reeb_graph_internal::Critical_contour<Cut_mesh> > contours_;
-  Reeb_graph_internal::Cut_mesh<Point_3> cut_;
+  std::vector<std::size_t> critical_;                 // the vertices that are not regular
+  Reeb_graph_internal::Cut_mesh<Point_3> part_;       // the cut of the part the graph needs
+  Reeb_graph_internal::Outside_patches outside_;      // the patches of the rest
+  // The cut of the whole mesh, made on demand by `make_whole_cut_` (set by each computation).
+  mutable Reeb_graph_internal::Cut_mesh<Point_3> whole_;
+  mutable std::function<void(const Reeb_graph_builder&)> make_whole_cut_;
   Reeb_graph_internal::Assembly assembly_;
   Reeb_graph_step_times times_;
   unsigned saddle_order_seed_ = 0;

@@ -1,5 +1,5 @@
 // Files for the tests that read and write them: a private temporary folder, removed at exit,
-// and whole-file writes and reads. Also CHECK_CTX, a CHECK that prints a context string.
+// and whole-file writes and reads.
 
 #ifndef REEB_GRAPH_TEST_FILES_H
 #define REEB_GRAPH_TEST_FILES_H
@@ -14,9 +14,6 @@
 #include <system_error>
 
 #include <unistd.h>
-
-#define CHECK_CTX(cond, ctx) do { if(!(cond)) test_harness::report_failure(__FILE__, __LINE__, \
-  std::string(#cond) + "  [" + (ctx) + "]"); } while(0)
 
 namespace test_files {
 

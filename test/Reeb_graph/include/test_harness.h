@@ -71,6 +71,9 @@ inline int run_all(int argc, char** argv)
   static void RG_CONCAT(test_fn_, __LINE__)()
 
 #define CHECK(cond) do { if(!(cond)) test_harness::report_failure(__FILE__, __LINE__, #cond); } while(0)
+// A CHECK that prints a context string when it fails.
+#define CHECK_CTX(cond, ctx) do { if(!(cond)) test_harness::report_failure(__FILE__, __LINE__, \
+  std::string(#cond) + "  [" + (ctx) + "]"); } while(0)
 #define CHECK_EQUAL(a, b) do { const auto& va_ = (a); const auto& vb_ = (b); if(!(va_ == vb_)) { \
   std::ostringstream os_; os_ << #a << " == " << #b << " (" << va_ << " vs " << vb_ << ")";             \
   test_harness::report_failure(__FILE__, __LINE__, os_.str()); } } while(0)

@@ -99,7 +99,7 @@ private:
       if(c.isolated || c.type == Critical_point_type::regular) continue;
       const bool saddle = c.type == Critical_point_type::saddle;
       if(saddle) { saddle_index_[v] = saddles_.size(); saddles_.push_back({v, {}, {}}); }
-      for(halfedge_descriptor h : halfedges_around_target(halfedge(vertex_descriptor(v), m), m)) {
+      for(halfedge_descriptor h : halfedges_around_target(halfedge(cut_.vertex_of_input(v), m), m)) {
         if(is_border(h, m)) continue;
         const std::size_t p = patch_[face(h, m)];
         const bool below = is_below(v, h);
@@ -183,7 +183,7 @@ private:
       node.vertex_index = v;
       node.type = classes_[v].type;
       node.value = typename Traits::FT(order_.value(v));
-      node.point = cut_.mesh.point(vertex_descriptor(v));
+      node.point = point(v);
       node.multiplicity = classes_[v].multiplicity;
       node.on_border = classes_[v].on_border;
     }
@@ -228,7 +228,7 @@ private:
     }
   }
 
-  const Point_3& point(std::size_t v) const { return cut_.mesh.point(vertex_descriptor(v)); }
+  const Point_3& point(std::size_t v) const { return cut_.mesh.point(cut_.vertex_of_input(v)); }
 
   Point_3 loops_barycenter(const std::vector<std::size_t>& loops) const
   {

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Setup of the data flow: a copy of a mesh's connectivity, element by element with indices
-// kept, into a Surface_mesh whose buffers are reused from one copy to the next.
+// kept, into a Surface_mesh whose buffers are reused from one copy to the next; or of a part
+// of it, with indices renumbered.
 
 #ifndef CGAL_REEB_GRAPH_INTERNAL_COPY_SURFACE_MESH_H
 #define CGAL_REEB_GRAPH_INTERNAL_COPY_SURFACE_MESH_H
@@ -10,6 +11,11 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <memory>
+#include <new>
+#include <vector>
 
 namespace CGAL {
 namespace Reeb_graph_internal {
@@ -44,6 +50,103 @@ void copy_surface_mesh(const SourceMesh& from, Surface_mesh<P>& to, PointOf poin
   }
   for(auto f : faces(from))
     to.set_halfedge(typename Mesh::Face_index(size_type(f)), typename Mesh::Halfedge_index(size_type(halfedge(f, from))));
+}
+
+// A subset of the indices [0, n) of a mesh's elements, numbered in the order they are added.
+// The table from indices to numbers is calloc'ed, so that the pages it never touches cost
+// nothing: filling and clearing it is proportional to the subset, not to n.
+class Index_subset
+{
+  struct Free { void operator()(std::uint32_t* p) const { std::free(p); } };
+
+public:
+  // Empties the subset, of indices below `n` from now on.
+  void reset(std::size_t n)
+  {
+    for(std::uint32_t i : members_) table_[i] = 0;
+    members_.clear();
+    if(n == size_) return;
+    table_.reset(n == 0 ? nullptr : static_cast<std::uint32_t*>(std::calloc(n, sizeof(std::uint32_t))));
+    if(n != 0 && !table_) throw std::bad_alloc();
+    size_ = n;
+  }
+  // Adds index i if it is not in the subset yet; returns its number.
+  std::size_t insert(std::size_t i)
+  {
+    if(table_[i] == 0) { members_.push_back(std::uint32_t(i)); table_[i] = std::uint32_t(members_.size()); }
+    return table_[i] - 1;
+  }
+  bool contains(std::size_t i) const { return table_[i] != 0; }
+  std::size_t number(std::size_t i) const { return table_[i] - 1; }   // i must be in the subset
+  std::size_t size() const { return members_.size(); }
+  const std::vector<std::uint32_t>& members() const { return members_; }   // by number
+
+private:
+  std::unique_ptr<std::uint32_t[], Free> table_;
+  std::size_t size_ = 0;
+  std::vector<std::uint32_t> members_;
+};
+
+// Makes `to` the part of `from` (a Surface_mesh without removed elements) made of the faces
+// in `faces`, with room for `extra_*` more elements. Its vertices, edges and faces are
+// numbered as in the subsets `vertices` and `edges` (filled here) and `faces`; halfedge 2k + j
+// of `to` is halfedge 2e + j of `from`, with e edge k of the part. Halfedges of `from` whose
+// face is not in the part become border halfedges, linked around their vertex to the next
+// one: a vertex of the part may then have several fans, a vertex whose faces are all in the
+// part (e.g. a critical vertex) has the same one as in `from`.
+template <class P>
+void copy_surface_mesh_part(const Surface_mesh<P>& from, const Index_subset& faces, Index_subset& vertices,
+                            Index_subset& edges, Surface_mesh<P>& to, std::size_t extra_vertices = 0,
+                            std::size_t extra_edges = 0, std::size_t extra_faces = 0)
+{
+  typedef Surface_mesh<P> Mesh;
+  typedef typename Mesh::size_type size_type;
+  typedef typename Mesh::Halfedge_index Halfedge;
+  vertices.reset(num_vertices(from));
+  edges.reset(num_edges(from));
+  for(std::uint32_t f : faces.members())
+    for(Halfedge h : halfedges_around_face(halfedge(typename Mesh::Face_index(f), from), from)) {
+      edges.insert(edge(h, from));
+      vertices.insert(target(h, from));
+    }
+  auto in_part = [&](Halfedge h) { return !is_border(h, from) && faces.contains(face(h, from)); };
+  auto part_halfedge = [&](Halfedge h) { return Halfedge(size_type(2 * edges.number(edge(h, from)) + (std::size_t(h) & 1))); };
+  auto part_vertex = [&](typename Mesh::Vertex_index v) { return typename Mesh::Vertex_index(size_type(vertices.number(v))); };
+  to.resize(0, 0, 0);
+  to.reserve(size_type(vertices.size() + extra_vertices), size_type(edges.size() + extra_edges),
+             size_type(faces.size() + extra_faces));
+  to.resize(size_type(vertices.size()), size_type(edges.size()), size_type(faces.size()));
+  for(std::size_t k = 0; k < edges.size(); ++k)
+    for(std::size_t j = 0; j < 2; ++j) {
+      const Halfedge h(size_type(2 * std::size_t(edges.members()[k]) + j)), g(size_type(2 * k + j));
+      to.set_target(g, part_vertex(target(h, from)));
+      if(in_part(h)) {
+        to.set_face(g, typename Mesh::Face_index(size_type(faces.number(face(h, from)))));
+        to.set_next(g, part_halfedge(next(h, from)));
+        continue;
+      }
+      to.set_face(g, Mesh::null_face());
+      Halfedge out = next(h, from);   // the next border halfedge: turn around target(h)
+      while(!in_part(opposite(out, from))) out = next(opposite(out, from), from);
+      to.set_next(g, part_halfedge(out));
+    }
+  for(std::size_t k = 0; k < vertices.size(); ++k) {
+    const typename Mesh::Vertex_index v{size_type(vertices.members()[k])}, w{size_type(k)};
+    const Halfedge h = halfedge(v, from);
+    if(in_part(h) || in_part(opposite(h, from))) to.set_halfedge(w, part_halfedge(h));
+    to.point(w) = from.point(v);
+  }
+  // Euler operations expect a border halfedge at every border vertex.
+  for(std::size_t k = 0; k < edges.size(); ++k)
+    for(std::size_t j = 0; j < 2; ++j) {
+      const Halfedge g(size_type(2 * k + j));
+      const auto v = target(g, to);
+      if(to.is_border(g) && (halfedge(v, to) == Mesh::null_halfedge() || !to.is_border(halfedge(v, to))))
+        to.set_halfedge(v, g);
+    }
+  for(std::size_t k = 0; k < faces.size(); ++k)
+    to.set_halfedge(typename Mesh::Face_index(size_type(k)),
+                    part_halfedge(halfedge(typename Mesh::Face_index(size_type(faces.members()[k])), from)));
 }
 
 } // namespace Reeb_graph_internal

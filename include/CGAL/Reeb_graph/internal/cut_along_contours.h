@@ -3,6 +3,8 @@
 //
 // Step 4 of the data flow: insert the critical contours into a private copy of the mesh with
 // Euler operations, so that every contour becomes a chain of edges marked as constrained.
+// The graph needs the copy of a part of the mesh only: the faces the contours cross and the
+// stars of the critical vertices; the whole cut mesh is made the same way when asked for.
 
 #ifndef CGAL_REEB_GRAPH_INTERNAL_CUT_ALONG_CONTOURS_H
 #define CGAL_REEB_GRAPH_INTERNAL_CUT_ALONG_CONTOURS_H
@@ -22,17 +24,25 @@
 namespace CGAL {
 namespace Reeb_graph_internal {
 
-// The mesh cut along the critical contours. Vertex and face indices of the input are kept;
-// inserted vertices come after them and take the key vertex (the saddle) of their contour.
+// The mesh cut along the critical contours: the whole input with its vertex, edge and face
+// indices, or (`is_part`) a part of it, numbered by the subsets `part_*`. The elements copied
+// from the input come first; inserted vertices come after them and take the key vertex (the
+// saddle) of their contour. Cutting the whole mesh and cutting a part make the same Euler
+// operations in the same order, so element `input_* + i` of both is the same added element.
 template <class Point_3>
 struct Cut_mesh
 {
   typedef Surface_mesh<Point_3> Mesh;
+  typedef typename Mesh::size_type size_type;
   typedef typename Mesh::Vertex_index vertex_descriptor;
   typedef typename Mesh::Halfedge_index halfedge_descriptor;
+  typedef typename Mesh::Edge_index edge_descriptor;
+  typedef typename Mesh::Face_index face_descriptor;
 
   Mesh mesh;
-  std::size_t input_vertices = 0, input_edges = 0;   // the elements of the input come first
+  bool is_part = false;
+  Index_subset part_vertices, part_edges, part_faces;
+  std::size_t input_vertices = 0, input_edges = 0, input_faces = 0;   // the elements copied from the input
   std::vector<std::size_t> inserted_key;                 // key vertex of vertex input_vertices + i
   typename Mesh::template Property_map<typename Mesh::Edge_index, bool> is_contour;
   std::vector<std::vector<vertex_descriptor> > contour_vertices; // per contour, its crossing points
@@ -45,10 +55,16 @@ struct Cut_mesh
   const Mesh* cut_of = nullptr;
   std::vector<std::uint32_t> split_faces;
 
+  vertex_descriptor vertex_of_input(std::size_t v) const { return vertex_descriptor(size_type(is_part ? part_vertices.number(v) : v)); }
+  edge_descriptor edge_of_input(std::size_t e) const { return edge_descriptor(size_type(is_part ? part_edges.number(e) : e)); }
+  face_descriptor face_of_input(std::size_t f) const { return face_descriptor(size_type(is_part ? part_faces.number(f) : f)); }
+
+  // The input vertex of a copied vertex, the saddle of an inserted one.
   std::size_t key(vertex_descriptor v) const
   {
     const std::size_t i = v;
-    return i < input_vertices ? i : inserted_key[i - input_vertices];
+    if(i >= input_vertices) return inserted_key[i - input_vertices];
+    return is_part ? part_vertices.members()[i] : i;
   }
 };
 
@@ -77,28 +93,69 @@ public:
   Contour_cutter(const Mesh& input, const Order& order, const Traits& traits)
     : input_(input), order_(order), traits_(traits) {}
 
-  // `cut` starts as a copy of the input mesh, or as the cut of the previous call with that cut
-  // undone; its buffers are reused between calls.
-  void operator()(const std::vector<Critical_contour<Mesh> >& contours, Cut& cut)
+  // Cuts the whole input. `cut` starts as a copy of it, or as the cut of the previous call with
+  // that cut undone; its buffers are reused between calls.
+  void cut_whole_mesh(const std::vector<Critical_contour<Mesh> >& contours, Cut& cut)
   {
-    // Each crossing adds a vertex and an edge, and (with the triangulation of the pieces) about
-    // two faces and two more edges: room for them is made once.
-    std::size_t crossings = 0;
-    for(const auto& c : contours) crossings += c.crossed.size();
-    const std::size_t extra_edges = 3 * crossings + contours.size(), extra_faces = 2 * crossings + contours.size();
+    const Room room(contours);
     if(cut.cut_of == &input_) {
       undo_cut(cut);
-      cut.mesh.reserve(typename Mesh::size_type(num_vertices(input_) + crossings),
-                       typename Mesh::size_type(num_edges(input_) + extra_edges),
-                       typename Mesh::size_type(num_faces(input_) + extra_faces));
+      cut.mesh.reserve(typename Mesh::size_type(num_vertices(input_) + room.vertices),
+                       typename Mesh::size_type(num_edges(input_) + room.edges),
+                       typename Mesh::size_type(num_faces(input_) + room.faces));
     } else {
       copy_surface_mesh(input_, cut.mesh, [this](vertex_descriptor v) { return input_.point(v); },
-                        crossings, extra_edges, extra_faces);
+                        room.vertices, room.edges, room.faces);
     }
-    cut.cut_of = nullptr;
-    cut.split_faces.clear();
+    cut.is_part = false;
     cut.input_vertices = num_vertices(input_);
     cut.input_edges = num_edges(input_);
+    cut.input_faces = num_faces(input_);
+    cut.cut_of = nullptr;
+    insert_contours(contours, cut);
+    cut.cut_of = &input_;
+  }
+
+  // Cuts the part of the input that the cut changes or the assembly reads: the faces the
+  // contours cross and the faces around the `critical` vertices (input indices).
+  void cut_part(const std::vector<Critical_contour<Mesh> >& contours, const std::vector<std::size_t>& critical, Cut& cut)
+  {
+    const Room room(contours);
+    cut.part_faces.reset(num_faces(input_));
+    for(const auto& c : contours) {
+      for(halfedge_descriptor h : c.crossed) cut.part_faces.insert(face(h, input_));
+      if(c.closed) cut.part_faces.insert(face(c.last_germ, input_));
+    }
+    for(std::size_t v : critical)
+      for(halfedge_descriptor h : halfedges_around_target(halfedge(vertex_descriptor(typename Mesh::size_type(v)), input_), input_))
+        if(!is_border(h, input_)) cut.part_faces.insert(face(h, input_));
+    copy_surface_mesh_part(input_, cut.part_faces, cut.part_vertices, cut.part_edges, cut.mesh,
+                           room.vertices, room.edges, room.faces);
+    cut.is_part = true;
+    cut.input_vertices = cut.part_vertices.size();
+    cut.input_edges = cut.part_edges.size();
+    cut.input_faces = cut.part_faces.size();
+    cut.cut_of = nullptr;
+    insert_contours(contours, cut);
+  }
+
+private:
+  // Each crossing adds a vertex and an edge, and (with the triangulation of the pieces) about
+  // two faces and two more edges: room for them is made once.
+  struct Room
+  {
+    std::size_t vertices = 0, edges, faces;
+    explicit Room(const std::vector<Critical_contour<Mesh> >& contours)
+    {
+      for(const auto& c : contours) vertices += c.crossed.size();
+      edges = 3 * vertices + contours.size();
+      faces = 2 * vertices + contours.size();
+    }
+  };
+
+  void insert_contours(const std::vector<Critical_contour<Mesh> >& contours, Cut& cut)
+  {
+    cut.split_faces.clear();
     cut.inserted_key.clear();
     cut.is_contour = cut.mesh.template add_property_map<typename Mesh::Edge_index, bool>("e:contour", false).first;
     cut.contour_vertices.assign(contours.size(), {});
@@ -107,10 +164,8 @@ public:
     rank_contours(contours);
     split_crossed_edges(contours, cut);
     split_crossed_faces(contours, cut);
-    cut.cut_of = &input_;
   }
 
-private:
   // Rank of each contour's saddle in the vertex order (only the saddles are sorted).
   void rank_contours(const std::vector<Critical_contour<Mesh> >& contours)
   {
@@ -142,12 +197,11 @@ private:
     typename Traits::Construct_point_at_level at_level = traits_.construct_point_at_level_object();
     for(std::size_t i = 0; i < crossings.size();) {
       const std::uint64_t e_index = crossings[i].key >> 32;
-      halfedge_descriptor h = halfedge(typename Mesh::Edge_index(typename Mesh::size_type(e_index)), cut.mesh);
-      if(!order_.less(source(h, cut.mesh), target(h, cut.mesh))) h = opposite(h, cut.mesh);
-      const std::size_t a = source(h, cut.mesh), b = target(h, cut.mesh);
-      const std::uint32_t left_face = is_border(h, input_) ? std::uint32_t(-1) : std::uint32_t(face(h, input_));
-      const Point_3& pa = input_.point(vertex_descriptor(a));
-      const Point_3& pb = input_.point(vertex_descriptor(b));
+      halfedge_descriptor h = halfedge(cut.edge_of_input(e_index), cut.mesh);
+      if(!order_.less(cut.key(source(h, cut.mesh)), cut.key(target(h, cut.mesh)))) h = opposite(h, cut.mesh);
+      const std::size_t a = cut.key(source(h, cut.mesh)), b = cut.key(target(h, cut.mesh));
+      const std::uint32_t left_face = is_border(h, cut.mesh) ? std::uint32_t(-1) : std::uint32_t(face(h, cut.mesh));
+      const Point_3 pa = cut.mesh.point(source(h, cut.mesh)), pb = cut.mesh.point(target(h, cut.mesh));
       const FT fa(order_.value(a)), fb(order_.value(b));
       Ends* previous = nullptr;
       for(; i < crossings.size() && (crossings[i].key >> 32) == e_index; ++i) {
@@ -197,25 +251,25 @@ private:
     std::vector<face_descriptor> pieces;
     for(std::size_t i = 0; i < chords.size();) {
       const std::uint64_t f_index = chords[i].key >> 32;
-      const face_descriptor f{typename Mesh::size_type(f_index)};
+      const face_descriptor f = cut.face_of_input(f_index);
       cut.split_faces.push_back(std::uint32_t(f_index));
       pieces.assign(1, f);
       for(; i < chords.size() && (chords[i].key >> 32) == f_index; ++i) {
         const Chord& ch = chords[i];
-        const vertex_descriptor s(contours[ch.contour].saddle);
+        const vertex_descriptor s = cut.vertex_of_input(contours[ch.contour].saddle);
         const halfedge_descriptor h_from = ch.from == at_saddle ? into_corner(s, f, cut) : into_point(ch.contour, ch.from, f);
         const halfedge_descriptor h_to = ch.to == at_saddle ? into_corner(s, f, cut) : into_point(ch.contour, ch.to, f);
         const halfedge_descriptor h = Euler::split_face(h_from, h_to, cut.mesh);
         pieces.push_back(face(opposite(h, cut.mesh), cut.mesh));
-        new_face_origin_.push_back(std::uint32_t(f_index));
+        new_face_origin_.push_back(std::uint32_t(f));
         cut.is_contour[edge(h, cut.mesh)] = true;
         if(ch.from == at_saddle) cut.first_chord[ch.contour] = h;
       }
-      for(face_descriptor p : pieces) triangulate_convex_piece(p, std::uint32_t(f_index), cut.mesh);
+      for(face_descriptor p : pieces) triangulate_convex_piece(p, std::uint32_t(f), cut.mesh);
     }
   }
 
-  // Makes `cut.mesh` the input again: drops the elements the cut added (they come after those
+  // Makes `cut.mesh`, a cut of the whole input, the input again: drops the elements the cut added (they come after those
   // of the input) and restores the connectivity around the split faces, the only input
   // elements the Euler operations changed: their halfedges, the opposite ones and their border
   // neighbours, their corners. Properties of input elements are untouched (contour edges and
@@ -258,11 +312,10 @@ private:
   halfedge_descriptor into_corner(vertex_descriptor s, face_descriptor f, const Cut& cut) const
   {
     const Mesh& m = cut.mesh;
-    const std::size_t input_faces = num_faces(input_);
     for(halfedge_descriptor h : halfedges_around_target(halfedge(s, m), m)) {
       if(is_border(h, m)) continue;
       const std::size_t g = face(h, m);
-      if(g == std::size_t(f) || (g >= input_faces && new_face_origin_[g - input_faces] == std::uint32_t(f)))
+      if(g == std::size_t(f) || (g >= cut.input_faces && new_face_origin_[g - cut.input_faces] == std::uint32_t(f)))
         return h;
     }
     throw Reeb_graph_error("internal error: a critical contour misses its saddle");
@@ -313,7 +366,7 @@ private:
   const Traits& traits_;
   std::vector<std::uint32_t> rank_;                  // per contour
   std::vector<std::vector<Ends> > ends_;             // per contour crossing
-  std::vector<std::uint32_t> new_face_origin_;       // input face of each face made by a chord
+  std::vector<std::uint32_t> new_face_origin_;       // copied face of each face made by a chord
   std::vector<halfedge_descriptor> piece_cycle_;     // buffer of triangulate_convex_piece
 };
 

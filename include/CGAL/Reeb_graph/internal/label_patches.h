@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Step 5 of the data flow: the patches (the paper's shells) are the connected components of
-// the cut mesh that do not cross a contour edge.
+// the cut mesh that do not cross a contour edge. When only a part of the mesh was cut, they
+// are made of the components of the cut part and of the rest of the input.
 
 #ifndef CGAL_REEB_GRAPH_INTERNAL_LABEL_PATCHES_H
 #define CGAL_REEB_GRAPH_INTERNAL_LABEL_PATCHES_H
@@ -13,6 +14,9 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <cstddef>
+#include <cstdint>
+#include <numeric>
+#include <vector>
 
 namespace CGAL {
 namespace Reeb_graph_internal {
@@ -32,6 +36,8 @@ struct Contour_edge_map
   { return std::size_t(e) >= m.cut->input_edges && m.cut->is_contour[e]; }
 };
 
+constexpr std::size_t none_patch = std::size_t(-1);
+
 // Fills the face property "f:patch" of the cut mesh and returns the number of patches.
 template <class Point_3>
 std::size_t label_patches(Cut_mesh<Point_3>& cut)
@@ -40,6 +46,98 @@ std::size_t label_patches(Cut_mesh<Point_3>& cut)
   auto patch = cut.mesh.template add_property_map<typename Mesh::Face_index, std::size_t>("f:patch", 0).first;
   return Polygon_mesh_processing::connected_components(
       cut.mesh, patch, parameters::edge_is_constrained_map(Contour_edge_map<Point_3>{&cut}));
+}
+
+// The patches of the faces of the input outside the cut part: their labels by
+// connected_components on the input, which stops at the edges of the part, and the patch of
+// each label.
+struct Outside_patches
+{
+  std::vector<std::uint32_t> label_of_face;   // per input face (a label of its own inside the part)
+  std::vector<std::size_t> patch_of_label;
+  std::size_t patch_of_input_face(std::size_t f) const { return patch_of_label[label_of_face[f]]; }
+};
+
+template <class Key>
+struct Label_map
+{
+  typedef Key key_type;
+  typedef std::uint32_t value_type;
+  typedef std::uint32_t& reference;
+  typedef boost::read_write_property_map_tag category;
+  std::vector<std::uint32_t>* labels;
+  friend std::uint32_t get(const Label_map& m, Key k) { return (*m.labels)[std::size_t(k)]; }
+  friend void put(const Label_map& m, Key k, std::uint32_t v) { (*m.labels)[std::size_t(k)] = v; }
+};
+
+template <class Key>
+struct Subset_membership_map
+{
+  typedef Key key_type;
+  typedef bool value_type;
+  typedef bool reference;
+  typedef boost::readable_property_map_tag category;
+  const Index_subset* subset;
+  friend bool get(const Subset_membership_map& m, Key k) { return m.subset->contains(std::size_t(k)); }
+};
+
+// The patches when only a part of the input was cut (`cut.is_part`): the pieces of the part
+// (connected components of the cut part) and the components of the rest of the input, joined
+// across the border of the part. Fills "f:patch" of the cut part and `outside`; returns the
+// number of patches.
+template <class Point_3>
+std::size_t label_patches(const Surface_mesh<Point_3>& input, Cut_mesh<Point_3>& cut, Outside_patches& outside)
+{
+  typedef Surface_mesh<Point_3> Mesh;
+  typedef typename Mesh::size_type size_type;
+  typedef typename Mesh::Halfedge_index Halfedge;
+  const std::size_t pieces = label_patches(cut);
+  outside.label_of_face.resize(num_faces(input));
+  const std::size_t labels = Polygon_mesh_processing::connected_components(
+      input, Label_map<typename Mesh::Face_index>{&outside.label_of_face},
+      parameters::edge_is_constrained_map(Subset_membership_map<typename Mesh::Edge_index>{&cut.part_edges}));
+  // Union-find over the labels, then the pieces; a border halfedge of the part that is not
+  // one of the input has a piece on one side and an outside face on the other.
+  std::vector<std::size_t> root(labels + pieces);
+  std::iota(root.begin(), root.end(), std::size_t(0));
+  auto find = [&root](std::size_t x) { while(root[x] != x) x = root[x] = root[root[x]]; return x; };
+  auto patch = cut.mesh.template property_map<typename Mesh::Face_index, std::size_t>("f:patch").first;
+  for(std::size_t k = 0; k < cut.input_edges; ++k)
+    for(std::size_t j = 0; j < 2; ++j) {
+      const Halfedge g(size_type(2 * k + j)), h(size_type(2 * std::size_t(cut.part_edges.members()[k]) + j));
+      if(!is_border(g, cut.mesh) || is_border(h, input)) continue;
+      root[find(labels + patch[face(opposite(g, cut.mesh), cut.mesh)])] = find(outside.label_of_face[face(h, input)]);
+    }
+  // Patches numbered by their first outside label, then by their first piece.
+  std::vector<bool> inside(labels, false);
+  for(std::uint32_t f : cut.part_faces.members()) inside[outside.label_of_face[f]] = true;
+  std::vector<std::size_t> number(labels + pieces, none_patch);
+  std::size_t patches = 0;
+  for(std::size_t x = 0; x < labels + pieces; ++x)
+    if((x >= labels || !inside[x]) && number[find(x)] == none_patch) number[find(x)] = patches++;
+  outside.patch_of_label.assign(labels, none_patch);
+  for(std::size_t l = 0; l < labels; ++l) if(!inside[l]) outside.patch_of_label[l] = number[find(l)];
+  for(auto f : faces(cut.mesh)) patch[f] = number[find(labels + patch[f])];
+  return patches;
+}
+
+// Fills "f:patch" of `whole`, the cut of the whole input, from the labels of `part`, a cut of
+// a part of it along the same contours: both cuts added the same faces in the same order.
+template <class Point_3>
+void copy_patch_labels(const Cut_mesh<Point_3>& part, const Outside_patches& outside, Cut_mesh<Point_3>& whole)
+{
+  typedef typename Cut_mesh<Point_3>::Mesh::Face_index Face;
+  typedef typename Cut_mesh<Point_3>::size_type size_type;
+  if(num_faces(whole.mesh) - whole.input_faces != num_faces(part.mesh) - part.input_faces)
+    throw Reeb_graph_error("internal error: the cut of the whole mesh differs from the cut of its part");
+  const auto part_patch = part.mesh.template property_map<Face, std::size_t>("f:patch").first;
+  auto patch = whole.mesh.template add_property_map<Face, std::size_t>("f:patch", 0).first;
+  for(Face f : faces(whole.mesh)) {
+    const std::size_t i = f;
+    if(i >= whole.input_faces) patch[f] = part_patch[Face(size_type(part.input_faces + i - whole.input_faces))];
+    else if(part.part_faces.contains(i)) patch[f] = part_patch[Face(size_type(part.part_faces.number(i)))];
+    else patch[f] = outside.patch_of_input_face(i);
+  }
 }
 
 } // namespace Reeb_graph_internal
