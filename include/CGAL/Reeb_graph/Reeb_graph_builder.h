@@ -57,9 +57,10 @@ struct Reeb_graph_step_times
 Computes Reeb graphs of scalar functions on one triangle mesh. The work that depends on the
 mesh only is done once, in the constructor: validation, and a private copy of the mesh unless
 it is a `Surface_mesh<Point_3>` read through its own points and indices, which is then read in
-place. Each call classifies the vertices, traces the critical contours, copies the mesh into
-the cut mesh (whose buffers are kept from one call to the next), cuts it along the contours
-and assembles the graph. This is the tool for time-varying functions; `compute_reeb_graph()`
+place. Each call classifies the vertices, traces the critical contours, copies the faces
+around the contours and the critical points (into buffers kept from one call to the next),
+cuts them along the contours, labels the patches and assembles the graph. The cut of the whole
+mesh is made only when asked for (`cut_mesh()`). This is the tool for time-varying functions; `compute_reeb_graph()`
 is one call of it.
 
 \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles

@@ -147,6 +147,7 @@ void copy_surface_mesh_part(const Surface_mesh<P>& from, const Index_subset& fac
   for(std::size_t k = 0; k < faces.size(); ++k)
     to.set_halfedge(typename Mesh::Face_index(size_type(k)),
                     part_halfedge(halfedge(typename Mesh::Face_index(size_type(faces.members()[k])), from)));
+  CGAL_assertion(to.is_valid(false));
 }
 
 } // namespace Reeb_graph_internal

@@ -135,7 +135,6 @@ public:
     cut.input_vertices = cut.part_vertices.size();
     cut.input_edges = cut.part_edges.size();
     cut.input_faces = cut.part_faces.size();
-    cut.cut_of = nullptr;
     insert_contours(contours, cut);
   }
 
