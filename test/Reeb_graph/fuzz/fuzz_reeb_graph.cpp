@@ -294,6 +294,16 @@ void check_graph(const Mesh& m, const std::vector<double>& f, const Graph& rg,
   FUZZ_CHECK(seg.patches.size() == ne, "segmentation has " << seg.patches.size() << " patches for " << ne << " arcs");
   std::vector<std::size_t> faces_of(ne, 0);
   for(std::size_t p : seg.face_patch) { FUZZ_CHECK(p < ne, "face patch " << p << " of " << ne); ++faces_of[p]; }
+  // The arc of a vertex (from the cut of a part) is that of every face around it in the whole cut.
+  for(std::size_t i = 0; i < nv && i < seg.mesh.number_of_vertices(); ++i) {
+    const Vertex v{typename Mesh::size_type(i)};
+    if(arc_of_vertex[i] == CGAL::no_reeb_arc || seg.mesh.is_isolated(v)) continue;
+    for(auto h : CGAL::halfedges_around_target(seg.mesh.halfedge(v), seg.mesh))
+      if(!seg.mesh.is_border(h))
+        FUZZ_CHECK(seg.face_patch[std::size_t(seg.mesh.face(h))] == arc_of_vertex[i],
+                   "vertex " << i << " has arc " << arc_of_vertex[i] << ", a face around it in the cut mesh arc "
+                   << seg.face_patch[std::size_t(seg.mesh.face(h))]);
+  }
   for(std::size_t p = 0; p < ne; ++p) {
     FUZZ_CHECK(faces_of[p] > 0, "arc " << p << " has no face");
     FUZZ_CHECK(seg.patches[p].faces == faces_of[p], "patch " << p << " counts " << seg.patches[p].faces << " faces, has " << faces_of[p]);
