@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <queue>
@@ -221,15 +222,22 @@ simplify_scalar_function(const TriangleMesh& tm, VertexScalarMap f, VertexValueM
   }
   const Traits traits = parameters::choose_parameter<Traits>(parameters::get_parameter(np, internal_np::geom_traits));
   const auto less = traits.less_in_vertex_order_object();
+  // Sorted as (value, index) pairs: the comparisons then read no other array.
+  struct Keyed { double value; std::uint32_t index; };
+  std::vector<Keyed> keyed(n);
+  for(std::size_t i = 0; i < n; ++i) keyed[i] = {g[i], std::uint32_t(i)};
+  g = {};
+  std::sort(keyed.begin(), keyed.end(),
+            [&](const Keyed& a, const Keyed& b) { return less(a.value, a.index, b.value, b.index); });
   std::vector<std::size_t> id(n);   // by rank
-  std::iota(id.begin(), id.end(), std::size_t(0));
-  std::sort(id.begin(), id.end(), [&](std::size_t a, std::size_t b) { return less(g[a], a, g[b], b); });
-  std::vector<std::size_t> rank(n);
+  std::vector<std::uint32_t> rank(n);
   std::vector<double> h(n);          // the values by rank
   for(std::size_t r = 0; r < n; ++r) {
-    h[r] = g[id[r]];
-    rank[id[r]] = r;
+    h[r] = keyed[r].value;
+    id[r] = keyed[r].index;
+    rank[id[r]] = std::uint32_t(r);
   }
+  keyed = {};
   const RF::Vertex_adjacency adj =
       RF::numbered_vertex_adjacency(tm, [&](auto v) { return rank[static_cast<std::size_t>(get(vim, v))]; }, n);
   rank = {};

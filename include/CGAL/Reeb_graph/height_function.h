@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -127,7 +128,8 @@ void check_no_isolated_vertices(const TriangleMesh& tm, VertexIndexMap vim, cons
 // all halfedges, so it is also complete around non-manifold vertices.
 struct Vertex_adjacency
 {
-  std::vector<std::size_t> offset, neighbour;
+  std::vector<std::size_t> offset;
+  std::vector<std::uint32_t> neighbour;   // 32 bits: half the memory traffic of the sweeps
   std::size_t size() const { return offset.empty() ? 0 : offset.size() - 1; }
 };
 
@@ -141,7 +143,7 @@ Vertex_adjacency numbered_vertex_adjacency(const TriangleMesh& tm, const Number&
   for(std::size_t i = 0; i < n; ++i) a.offset[i + 1] += a.offset[i];
   a.neighbour.resize(a.offset[n]);
   std::vector<std::size_t> fill(a.offset.begin(), a.offset.end() - 1);
-  for(auto h : halfedges(tm)) a.neighbour[fill[number(target(h, tm))]++] = number(source(h, tm));
+  for(auto h : halfedges(tm)) a.neighbour[fill[number(target(h, tm))]++] = std::uint32_t(number(source(h, tm)));
   return a;
 }
 
