@@ -60,8 +60,8 @@ it is a `Surface_mesh<Point_3>` read through its own points and indices, which i
 place. Each call classifies the vertices, traces the critical contours, copies the faces
 around the contours and the critical points (into buffers kept from one call to the next),
 cuts them along the contours, labels the patches and assembles the graph. The cut of the whole
-mesh is made only when asked for (`cut_mesh()`). This is the tool for time-varying functions; `compute_reeb_graph()`
-is one call of it.
+mesh is made only when asked for (`cut_mesh()`). This is the tool for time-varying
+functions; `compute_reeb_graph()` is one call of it.
 
 \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
 \tparam Traits a model of `ReebGraphTraits`; by default `Reeb_graph_traits` over the kernel

@@ -60,6 +60,18 @@ class Index_subset
   struct Free { void operator()(std::uint32_t* p) const { std::free(p); } };
 
 public:
+  Index_subset() = default;
+  Index_subset(Index_subset&&) = default;
+  Index_subset& operator=(Index_subset&&) = default;
+  Index_subset(const Index_subset& other) { *this = other; }
+  Index_subset& operator=(const Index_subset& other)
+  {
+    if(this == &other) return *this;
+    reset(other.size_);
+    for(std::uint32_t i : other.members_) insert(i);
+    return *this;
+  }
+
   // Empties the subset, of indices below `n` from now on.
   void reset(std::size_t n)
   {
