@@ -129,15 +129,16 @@ public:
     lap(times_.classify);
     // Only the saddles are sorted (O(s log s)), for the hierarchy; the graph needs no order.
     saddles_by_value_.clear();
-    for(std::size_t v = 0; v < classes_.size(); ++v)
+    critical_.clear();
+    for(std::size_t v = 0; v < classes_.size(); ++v) {
+      if(classes_[v].isolated || classes_[v].type == Critical_point_type::regular) continue;
+      critical_.push_back(v);
       if(classes_[v].type == Critical_point_type::saddle) saddles_by_value_.push_back(v);
+    }
     std::sort(saddles_by_value_.begin(), saddles_by_value_.end(),
               [&order](std::size_t a, std::size_t b) { return order.less(a, b); });
     trace_contours(order);
     lap(times_.trace);
-    critical_.clear();
-    for(std::size_t v = 0; v < classes_.size(); ++v)
-      if(!classes_[v].isolated && classes_[v].type != Critical_point_type::regular) critical_.push_back(v);
     Reeb_graph_internal::Contour_cutter<Traits, Order>(base(), order, traits_).cut_part(contours_, critical_, part_);
     lap(times_.cut);
     const std::size_t patches = Reeb_graph_internal::label_patches(base(), part_, outside_);

@@ -20,8 +20,6 @@
 namespace CGAL {
 namespace Reeb_graph_internal {
 
-constexpr std::size_t none = std::size_t(-1);
-
 // Where each patch starts and ends, and which critical loops bound it.
 struct Patch_ends
 {

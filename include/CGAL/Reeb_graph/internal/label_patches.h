@@ -36,7 +36,8 @@ struct Contour_edge_map
   { return std::size_t(e) >= m.cut->input_edges && m.cut->is_contour[e]; }
 };
 
-constexpr std::size_t none_patch = std::size_t(-1);
+// No patch, no node, no vertex.
+constexpr std::size_t none = std::size_t(-1);
 
 // Fills the face property "f:patch" of the cut mesh and returns the number of patches.
 template <class Point_3>
@@ -117,11 +118,11 @@ std::size_t label_patches(const Surface_mesh<Point_3>& input, Cut_mesh<Point_3>&
   // Patches numbered by their first outside label, then by their first piece.
   std::vector<bool> inside(labels, false);
   for(std::uint32_t f : cut.part_faces.members()) inside[outside.label_of_face[f]] = true;
-  std::vector<std::size_t> number(labels + pieces, none_patch);
+  std::vector<std::size_t> number(labels + pieces, none);
   std::size_t patches = 0;
   for(std::size_t x = 0; x < labels + pieces; ++x)
-    if((x >= labels || !inside[x]) && number[find(x)] == none_patch) number[find(x)] = patches++;
-  outside.patch_of_label.assign(labels, none_patch);
+    if((x >= labels || !inside[x]) && number[find(x)] == none) number[find(x)] = patches++;
+  outside.patch_of_label.assign(labels, none);
   for(std::size_t l = 0; l < labels; ++l) if(!inside[l]) outside.patch_of_label[l] = number[find(l)];
   for(auto f : faces(cut.mesh)) patch[f] = number[find(labels + patch[f])];
   return patches;
