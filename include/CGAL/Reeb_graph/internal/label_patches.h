@@ -50,17 +50,16 @@ std::size_t label_patches(Cut_mesh<Point_3>& cut)
 }
 
 // The patches of the faces of the input outside the cut part: their labels (connected
-// components of the input without the part; each face of the part has a label of its own),
-// and the patch of each label.
+// components of the input without the part) and the patch of each label.
 struct Outside_patches
 {
-  std::vector<std::uint32_t> label_of_face;   // per input face
+  std::vector<std::uint32_t> label_of_face;   // per input face; meaningless inside the part
   std::vector<std::size_t> patch_of_label;
   std::size_t patch_of_input_face(std::size_t f) const { return patch_of_label[label_of_face[f]]; }
 };
 
-// Labels the connected components of the faces of `input` that are not in `part`, every face
-// of `part` alone, numbered in the order of their first face; returns the number of labels.
+// Labels the connected components of the faces of `input` that are not in `part`, numbered in
+// the order of their first face; returns the number of labels.
 // A union-find over the faces in index order, not a search: connected_components with the
 // edges of the part as constraints searches in an order that the many short constraints make
 // cache-unfriendly (2.3 times slower on a torus of 2M faces).
@@ -87,7 +86,8 @@ std::size_t label_faces_outside(const Mesh& input, const Index_subset& part, std
   }
   // In index order the parent of a face is already a label when the face is reached.
   std::uint32_t labels = 0;
-  for(std::size_t f = 0; f < label.size(); ++f) label[f] = label[f] == f ? labels++ : label[label[f]];
+  for(std::size_t f = 0; f < label.size(); ++f)
+    if(!part.contains(f)) label[f] = label[f] == f ? labels++ : label[label[f]];
   return labels;
 }
 
@@ -116,14 +116,12 @@ std::size_t label_patches(const Surface_mesh<Point_3>& input, Cut_mesh<Point_3>&
       root[find(labels + patch[face(opposite(g, cut.mesh), cut.mesh)])] = find(outside.label_of_face[face(h, input)]);
     }
   // Patches numbered by their first outside label, then by their first piece.
-  std::vector<bool> inside(labels, false);
-  for(std::uint32_t f : cut.part_faces.members()) inside[outside.label_of_face[f]] = true;
   std::vector<std::size_t> number(labels + pieces, none);
   std::size_t patches = 0;
   for(std::size_t x = 0; x < labels + pieces; ++x)
-    if((x >= labels || !inside[x]) && number[find(x)] == none) number[find(x)] = patches++;
-  outside.patch_of_label.assign(labels, none);
-  for(std::size_t l = 0; l < labels; ++l) if(!inside[l]) outside.patch_of_label[l] = number[find(l)];
+    if(number[find(x)] == none) number[find(x)] = patches++;
+  outside.patch_of_label.resize(labels);
+  for(std::size_t l = 0; l < labels; ++l) outside.patch_of_label[l] = number[find(l)];
   for(auto f : faces(cut.mesh)) patch[f] = number[find(labels + patch[f])];
   return patches;
 }
