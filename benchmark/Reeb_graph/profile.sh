@@ -18,4 +18,4 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 perf record -q -F 400 --call-graph dwarf,16384 -o "$tmp/perf.data" \
   "$exe" --profile "$spec" --function "$fn" --repeat "$rep"
-perf script -i "$tmp/perf.data" -F comm,ip,sym 2>/dev/null | python3 "$here/profile_report.py" --top 6
+perf script -i "$tmp/perf.data" -F comm,ip,sym 2>/dev/null | python3 "$here/profile_report.py" --top ${TOP:-6}

@@ -16,9 +16,9 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <numeric>
 #include <vector>
 
 namespace CGAL {
@@ -79,15 +79,13 @@ class Contour_cutter
   typedef typename Mesh::Halfedge_index halfedge_descriptor;
   typedef typename Mesh::Face_index face_descriptor;
 
-  // Sort keys put the crossings of one edge (the chords of one face) together, in the
-  // order of the levels of their saddles.
-  struct Crossing { std::uint64_t key; std::uint32_t contour, position; };
-  struct Chord { std::uint64_t key; std::uint32_t contour, from, to; };   // from/to: point positions
+  // A crossing of an edge, a chord of a face (`element`: its number in the cut mesh); from/to:
+  // point positions on the contour.
+  struct Crossing { std::uint32_t element, contour, position; };
+  struct Chord { std::uint32_t element, contour, from, to; };
   // The two halfedges that end at an inserted vertex along its edge, and the face on the
   // side of the first one.
   struct Ends { halfedge_descriptor left, right; std::uint32_t left_face; };
-
-  static std::uint64_t key(std::size_t major, std::uint32_t rank) { return (std::uint64_t(major) << 32) | rank; }
 
 public:
   Contour_cutter(const Mesh& input, const Order& order, const Traits& traits)
@@ -160,23 +158,42 @@ private:
     cut.contour_vertices.assign(contours.size(), {});
     cut.contour_crossings.assign(contours.size(), {});
     cut.first_chord.assign(contours.size(), Mesh::null_halfedge());
-    rank_contours(contours);
+    sort_contours_by_level(contours);
     split_crossed_edges(contours, cut);
     split_crossed_faces(contours, cut);
   }
 
-  // Rank of each contour's saddle in the vertex order (only the saddles are sorted).
-  void rank_contours(const std::vector<Critical_contour<Mesh> >& contours)
+  // The contours in the order of the levels of their saddles (only the saddles are sorted).
+  void sort_contours_by_level(const std::vector<Critical_contour<Mesh> >& contours)
   {
-    std::vector<std::uint32_t> by_level(contours.size());
-    for(std::uint32_t c = 0; c < by_level.size(); ++c) by_level[c] = c;
-    std::sort(by_level.begin(), by_level.end(), [&](std::uint32_t a, std::uint32_t b) {
+    by_level_.resize(contours.size());
+    std::iota(by_level_.begin(), by_level_.end(), std::uint32_t(0));
+    std::sort(by_level_.begin(), by_level_.end(), [&](std::uint32_t a, std::uint32_t b) {
       return order_.less(contours[a].saddle, contours[b].saddle);
     });
-    rank_.assign(contours.size(), 0);
-    for(std::size_t i = 1; i < by_level.size(); ++i)
-      rank_[by_level[i]] = rank_[by_level[i - 1]] +
-          (contours[by_level[i]].saddle != contours[by_level[i - 1]].saddle ? 1 : 0);
+  }
+
+  // Puts the items of each element together, the elements in the order of their first item
+  // and the items of one element in the order they come in (a counting sort). Made in the
+  // order of the levels, the crossings of an edge and the chords of a face are then in the
+  // order of the levels too; and the order does not depend on the numbering of the elements,
+  // so that a cut of a part and of the whole mesh make their Euler operations in one order.
+  template <class Item>
+  void group_by_element(std::vector<Item>& items, std::size_t elements)
+  {
+    const std::uint32_t unseen = std::uint32_t(-1);
+    group_of_.assign(elements, unseen);
+    group_start_.clear();
+    for(const Item& x : items) {
+      std::uint32_t& g = group_of_[x.element];
+      if(g == unseen) { g = std::uint32_t(group_start_.size()); group_start_.push_back(0); }
+      ++group_start_[g];
+    }
+    std::uint32_t start = 0;
+    for(std::uint32_t& g : group_start_) { const std::uint32_t size = g; g = start; start += size; }
+    std::vector<Item> grouped(items.size());
+    for(const Item& x : items) grouped[group_start_[group_of_[x.element]]++] = x;
+    items.swap(grouped);
   }
 
   // Inserts, on every crossed edge, one vertex per contour, ordered upward along the edge.
@@ -184,26 +201,26 @@ private:
   {
     std::vector<Crossing> crossings;
     ends_.assign(contours.size(), {});
-    for(std::uint32_t c = 0; c < contours.size(); ++c) {
+    for(std::uint32_t c : by_level_) {
       const std::size_t n = contours[c].crossed.size();
       cut.contour_vertices[c].resize(n);
       cut.contour_crossings[c].resize(n);
       ends_[c].resize(n);
       for(std::uint32_t j = 0; j < n; ++j)
-        crossings.push_back({key(edge(contours[c].crossed[j], input_), rank_[c]), c, j});
+        crossings.push_back({std::uint32_t(cut.edge_of_input(edge(contours[c].crossed[j], input_))), c, j});
     }
-    std::sort(crossings.begin(), crossings.end(), [](const Crossing& a, const Crossing& b) { return a.key < b.key; });
+    group_by_element(crossings, cut.input_edges);
     typename Traits::Construct_point_at_level at_level = traits_.construct_point_at_level_object();
     for(std::size_t i = 0; i < crossings.size();) {
-      const std::uint64_t e_index = crossings[i].key >> 32;
-      halfedge_descriptor h = halfedge(cut.edge_of_input(e_index), cut.mesh);
+      const std::uint32_t e_index = crossings[i].element;
+      halfedge_descriptor h = halfedge(typename Mesh::Edge_index(e_index), cut.mesh);
       if(!order_.less(cut.key(source(h, cut.mesh)), cut.key(target(h, cut.mesh)))) h = opposite(h, cut.mesh);
       const std::size_t a = cut.key(source(h, cut.mesh)), b = cut.key(target(h, cut.mesh));
       const std::uint32_t left_face = is_border(h, cut.mesh) ? std::uint32_t(-1) : std::uint32_t(face(h, cut.mesh));
       const Point_3 pa = cut.mesh.point(source(h, cut.mesh)), pb = cut.mesh.point(target(h, cut.mesh));
       const FT fa(order_.value(a)), fb(order_.value(b));
       Ends* previous = nullptr;
-      for(; i < crossings.size() && (crossings[i].key >> 32) == e_index; ++i) {
+      for(; i < crossings.size() && crossings[i].element == e_index; ++i) {
         const Crossing& x = crossings[i];
         const FT fs(order_.value(contours[x.contour].saddle));
         const halfedge_descriptor hnew = Euler::split_edge(h, cut.mesh);   // h now starts at the new vertex
@@ -235,25 +252,25 @@ private:
   {
     const std::uint32_t at_saddle = std::uint32_t(-1);
     std::vector<Chord> chords;
-    for(std::uint32_t c = 0; c < contours.size(); ++c) {
+    auto face_number = [&cut, this](halfedge_descriptor h) { return std::uint32_t(cut.face_of_input(face(h, input_))); };
+    for(std::uint32_t c : by_level_) {
       const Critical_contour<Mesh>& k = contours[c];
       const std::uint32_t n = std::uint32_t(k.crossed.size());
       for(std::uint32_t j = 0; j < n; ++j)
-        chords.push_back({key(face(k.crossed[j], input_), rank_[c]), c, j == 0 ? at_saddle : j - 1, j});
+        chords.push_back({face_number(k.crossed[j]), c, j == 0 ? at_saddle : j - 1, j});
       if(k.closed)
-        chords.push_back({key(face(k.last_germ, input_), rank_[c]), c, n - 1, at_saddle});
+        chords.push_back({face_number(k.last_germ), c, n - 1, at_saddle});
     }
     // Within a face, the chords of different saddles are disjoint and parallel: split them
     // in the order of their levels; each end of a chord is then reached through one halfedge.
-    std::sort(chords.begin(), chords.end(), [](const Chord& a, const Chord& b) { return a.key < b.key; });
+    group_by_element(chords, cut.input_faces);
     new_face_origin_.clear();
     std::vector<face_descriptor> pieces;
     for(std::size_t i = 0; i < chords.size();) {
-      const std::uint64_t f_index = chords[i].key >> 32;
-      const face_descriptor f = cut.face_of_input(f_index);
-      cut.split_faces.push_back(std::uint32_t(f_index));
+      const face_descriptor f(typename Mesh::size_type(chords[i].element));
+      if(!cut.is_part) cut.split_faces.push_back(std::uint32_t(f));   // for undo_cut
       pieces.assign(1, f);
-      for(; i < chords.size() && (chords[i].key >> 32) == f_index; ++i) {
+      for(; i < chords.size() && chords[i].element == std::uint32_t(f); ++i) {
         const Chord& ch = chords[i];
         const vertex_descriptor s = cut.vertex_of_input(contours[ch.contour].saddle);
         const halfedge_descriptor h_from = ch.from == at_saddle ? into_corner(s, f, cut) : into_point(ch.contour, ch.from, f);
@@ -330,14 +347,16 @@ private:
     for(halfedge_descriptor h : halfedges_around_face(halfedge(p, m), m)) cycle.push_back(h);
     const std::size_t k = cycle.size();
     if(k <= 3) return;
+    piece_points_.clear();
+    for(halfedge_descriptor h : cycle) piece_points_.push_back(&m.point(target(h, m)));
+    auto corner = [&](std::size_t i) -> const Point_3& { return *piece_points_[i % k]; };
     std::size_t best = 0;
     double best_quality = -1;
-    for(std::size_t apex = 0; apex < k; ++apex) {
+    // The fans of a quadrilateral from opposite corners are the same triangulation.
+    for(std::size_t apex = 0; apex < (k == 4 ? 2 : k); ++apex) {
       double worst = 1e300;
       for(std::size_t j = 1; j + 1 < k; ++j)
-        worst = (std::min)(worst, flatness_quality(m, target(cycle[apex], m),
-                                                   target(cycle[(apex + j) % k], m),
-                                                   target(cycle[(apex + j + 1) % k], m)));
+        worst = (std::min)(worst, squared_flatness_quality(corner(apex), corner(apex + j), corner(apex + j + 1)));
       if(worst > best_quality) { best_quality = worst; best = apex; }
     }
     // Each split cuts the triangle (apex, next, next-next) off; `h` keeps pointing to the apex.
@@ -348,25 +367,26 @@ private:
     }
   }
 
-  // Twice the area over the sum of squared edge lengths: 0 for a flat triangle.
-  static double flatness_quality(const Mesh& m, vertex_descriptor a, vertex_descriptor b, vertex_descriptor c)
+  // The square of twice the area over the sum of squared edge lengths: 0 for a flat triangle.
+  static double squared_flatness_quality(const Point_3& pa, const Point_3& pb, const Point_3& pc)
   {
-    const auto& pa = m.point(a); const auto& pb = m.point(b); const auto& pc = m.point(c);
     const double ux = to_double(pb.x() - pa.x()), uy = to_double(pb.y() - pa.y()), uz = to_double(pb.z() - pa.z());
     const double vx = to_double(pc.x() - pa.x()), vy = to_double(pc.y() - pa.y()), vz = to_double(pc.z() - pa.z());
     const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
     const double wx = vx - ux, wy = vy - uy, wz = vz - uz;
     const double sum = ux * ux + uy * uy + uz * uz + vx * vx + vy * vy + vz * vz + wx * wx + wy * wy + wz * wz;
-    return sum > 0 ? std::sqrt(cx * cx + cy * cy + cz * cz) / sum : 0;
+    return sum > 0 ? (cx * cx + cy * cy + cz * cz) / (sum * sum) : 0;
   }
 
   const Mesh& input_;
   const Order& order_;
   const Traits& traits_;
-  std::vector<std::uint32_t> rank_;                  // per contour
+  std::vector<std::uint32_t> by_level_;              // contours in the order of their levels
+  std::vector<std::uint32_t> group_of_, group_start_;  // buffers of group_by_element
   std::vector<std::vector<Ends> > ends_;             // per contour crossing
   std::vector<std::uint32_t> new_face_origin_;       // copied face of each face made by a chord
-  std::vector<halfedge_descriptor> piece_cycle_;     // buffer of triangulate_convex_piece
+  std::vector<halfedge_descriptor> piece_cycle_;     // buffers of triangulate_convex_piece
+  std::vector<const Point_3*> piece_points_;
 };
 
 } // namespace Reeb_graph_internal
