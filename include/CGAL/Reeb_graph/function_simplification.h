@@ -56,25 +56,25 @@ struct Sweep_order
 inline std::size_t persistent_extrema(const Vertex_adjacency& adj, const std::vector<double>& f, bool upward,
                                       double threshold, std::vector<char>& keep)
 {
-  const std::size_t n = adj.size();
-  std::vector<std::size_t> parent(n);
-  auto find = [&parent](std::size_t i) {
+  const std::uint32_t n = std::uint32_t(adj.size());
+  std::vector<std::uint32_t> parent(n);
+  auto find = [&parent](std::uint32_t i) {
     while(parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
   };
-  auto older = [upward](std::size_t a, std::size_t b) { return upward ? a < b : a > b; };
+  auto older = [upward](std::uint32_t a, std::uint32_t b) { return upward ? a < b : a > b; };
   keep.assign(n, 0);
   std::size_t removed = 0;
-  for(std::size_t step = 0; step < n; ++step) {
-    const std::size_t v = upward ? step : n - 1 - step;
-    std::size_t root = v;   // while v meets no swept neighbour, it is an extremum
+  for(std::uint32_t step = 0; step < n; ++step) {
+    const std::uint32_t v = upward ? step : n - 1 - step;
+    std::uint32_t root = v;   // while v meets no swept neighbour, it is an extremum
     for(std::size_t k = adj.offset[v]; k < adj.offset[v + 1]; ++k) {
-      const std::size_t u = adj.neighbour[k];
+      const std::uint32_t u = adj.neighbour[k];
       if(!older(u, v)) continue;   // not swept yet (or v itself)
-      const std::size_t a = find(u);
+      const std::uint32_t a = find(u);
       if(root == v) { root = a; continue; }
       if(a == root) continue;
-      const std::size_t elder = older(a, root) ? a : root, younger = elder == a ? root : a;
+      const std::uint32_t elder = older(a, root) ? a : root, younger = elder == a ? root : a;
       if(std::abs(f[v] - f[younger]) < threshold) { keep[younger] = 0; ++removed; }
       parent[younger] = elder;
       root = elder;
@@ -93,16 +93,21 @@ inline std::size_t persistent_extrema(const Vertex_adjacency& adj, const std::ve
 // its order when they are reached; only those reached after the sweep has passed them (the
 // removed basins) wait in a priority queue, so that the visits are in the order of a full
 // priority flood at the cost of a scan.
+// `position` is the inverse of `sweep`.
 template <class Order>
 void flood(const Vertex_adjacency& adj, const std::vector<char>& keep, std::vector<double>& g, const Order& before,
-           const std::vector<std::size_t>& sweep, std::vector<std::size_t>& visited)
+           const std::vector<std::size_t>& sweep, const std::vector<std::uint32_t>& position,
+           std::vector<std::size_t>& visited)
 {
   const std::size_t n = adj.size();
-  std::vector<std::size_t> position(n);
-  for(std::size_t i = 0; i < n; ++i) position[sweep[i]] = i;
-  auto later = [&before](std::size_t a, std::size_t b) { return before(b, a); };
-  std::priority_queue<std::size_t, std::vector<std::size_t>, decltype(later)> passed(later);
-  std::vector<char> reached(keep);   // a reached vertex keeps its value until it is visited
+  // A reached vertex keeps its value until it is visited: the queue holds it with its value,
+  // so that its comparisons read no other array.
+  struct Waiting { double value; std::uint32_t id, vertex; };
+  auto later = [&before](const Waiting& a, const Waiting& b) {
+    return before.upward ? before.less(b.value, b.id, a.value, a.id) : before.less(a.value, a.id, b.value, b.id);
+  };
+  std::priority_queue<Waiting, std::vector<Waiting>, decltype(later)> passed(later);
+  std::vector<char> reached(keep);
   const double towards = before.upward ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
   visited.clear();
   std::size_t i = 0;
@@ -111,11 +116,14 @@ void flood(const Vertex_adjacency& adj, const std::vector<char>& keep, std::vect
     visited.push_back(v);
     for(std::size_t k = adj.offset[v]; k < adj.offset[v + 1]; ++k) {
       const std::size_t u = adj.neighbour[k];
-      if(!reached[u]) { reached[u] = 1; if(position[u] < i) passed.push(u); }
+      if(!reached[u]) {
+        reached[u] = 1;
+        if(position[u] < i) passed.push({g[u], std::uint32_t(before.id[u]), std::uint32_t(u)});
+      }
     }
   };
   while(true) {
-    if(!passed.empty()) { const std::size_t v = passed.top(); passed.pop(); visit(v); continue; }
+    if(!passed.empty()) { const std::size_t v = passed.top().vertex; passed.pop(); visit(v); continue; }
     while(i < n && !reached[sweep[i]]) ++i;
     if(i == n) break;
     visit(sweep[i]);
@@ -124,15 +132,19 @@ void flood(const Vertex_adjacency& adj, const std::vector<char>& keep, std::vect
   CGAL_assertion(visited.size() == n);
 }
 
-// Whether the extrema of this kind of `g` are exactly the kept ones.
-template <class Order>
-bool only_kept_extrema(const Vertex_adjacency& adj, const std::vector<char>& keep, const Order& before)
+// Whether the extrema of the values whose order is `position` are exactly the kept ones: those
+// first in their neighbourhood are `keep_first`, those last are `keep_last`.
+inline bool only_kept_extrema(const Vertex_adjacency& adj, const std::vector<std::uint32_t>& position,
+                              const std::vector<char>& keep_first, const std::vector<char>& keep_last)
 {
   for(std::size_t v = 0; v < adj.size(); ++v) {
-    bool extremum = true;
-    for(std::size_t k = adj.offset[v]; k < adj.offset[v + 1]; ++k)
-      extremum = extremum && (adj.neighbour[k] == v || before(v, adj.neighbour[k]));
-    if(extremum != bool(keep[v])) return false;
+    bool first = true, last = true;
+    for(std::size_t k = adj.offset[v]; k < adj.offset[v + 1]; ++k) {
+      const std::uint32_t p = position[adj.neighbour[k]];
+      first = first && p >= position[v];   // p == position[v]: v itself
+      last = last && p <= position[v];
+    }
+    if(first != bool(keep_first[v]) || last != bool(keep_last[v])) return false;
   }
   return true;
 }
@@ -249,21 +261,24 @@ simplify_scalar_function(const TriangleMesh& tm, VertexScalarMap f, VertexValueM
   // Each pass leaves only the kept extrema of its kind but may create extrema of the other
   // kind (a flooded basin's last vertex can become a peak): the kinds alternate until both are
   // right, the kind of the next pass checked first. The visits of a pass are in the order of
-  // the new values: reversed, they are the sweep of the next pass.
+  // the new values: reversed, they are the sweep of the next pass, and both kinds are checked
+  // on their positions.
   const std::size_t max_passes = 100;
   if(result.minima_removed + result.maxima_removed > 0) {
     std::vector<std::size_t> sweep(n), visited;
     std::iota(sweep.begin(), sweep.end(), std::size_t(0));
+    std::vector<std::uint32_t> position(n);
+    std::iota(position.begin(), position.end(), std::uint32_t(0));
     bool upward = true;
     do {
       if(result.passes == max_passes) RF::fail(fn, "the flooding did not converge");
-      RF::flood(adj, upward ? keep_min : keep_max, h, upward ? up : down, sweep, visited);
+      RF::flood(adj, upward ? keep_min : keep_max, h, upward ? up : down, sweep, position, visited);
       std::reverse(visited.begin(), visited.end());
       sweep.swap(visited);
+      for(std::size_t i = 0; i < n; ++i) position[sweep[i]] = std::uint32_t(i);
       upward = !upward;
       ++result.passes;
-    } while(!(RF::only_kept_extrema(adj, upward ? keep_min : keep_max, upward ? up : down) &&
-              RF::only_kept_extrema(adj, upward ? keep_max : keep_min, upward ? down : up)));
+    } while(!RF::only_kept_extrema(adj, position, upward ? keep_min : keep_max, upward ? keep_max : keep_min));
   }
   for(std::size_t r = 0; r < n; ++r) put(simplified, by_index[id[r]], h[r]);
   return result;

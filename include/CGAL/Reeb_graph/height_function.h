@@ -20,6 +20,7 @@
 #include <boost/graph/graph_traits.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -128,8 +129,8 @@ void check_no_isolated_vertices(const TriangleMesh& tm, VertexIndexMap vim, cons
 // all halfedges, so it is also complete around non-manifold vertices.
 struct Vertex_adjacency
 {
-  std::vector<std::size_t> offset;
-  std::vector<std::uint32_t> neighbour;   // 32 bits: half the memory traffic of the sweeps
+  std::vector<std::uint32_t> offset;      // 32 bits: half the memory traffic of the sweeps
+  std::vector<std::uint32_t> neighbour;
   std::size_t size() const { return offset.empty() ? 0 : offset.size() - 1; }
 };
 
@@ -137,13 +138,26 @@ struct Vertex_adjacency
 template <class TriangleMesh, class Number>
 Vertex_adjacency numbered_vertex_adjacency(const TriangleMesh& tm, const Number& number, std::size_t n)
 {
+  if(2 * double(num_edges(tm)) >= double((std::numeric_limits<std::uint32_t>::max)()))
+    throw Reeb_graph_error("the mesh has too many edges for 32-bit adjacency lists");
   Vertex_adjacency a;
   a.offset.assign(n + 1, 0);
-  for(auto h : halfedges(tm)) ++a.offset[number(target(h, tm)) + 1];
+  // The ends of every edge, numbered once for both passes.
+  std::vector<std::array<std::uint32_t, 2> > ends;
+  ends.reserve(num_edges(tm));
+  for(auto e : edges(tm)) {
+    const auto h = halfedge(e, tm);
+    ends.push_back({std::uint32_t(number(source(h, tm))), std::uint32_t(number(target(h, tm)))});
+    ++a.offset[ends.back()[0] + 1];
+    ++a.offset[ends.back()[1] + 1];
+  }
   for(std::size_t i = 0; i < n; ++i) a.offset[i + 1] += a.offset[i];
   a.neighbour.resize(a.offset[n]);
-  std::vector<std::size_t> fill(a.offset.begin(), a.offset.end() - 1);
-  for(auto h : halfedges(tm)) a.neighbour[fill[number(target(h, tm))]++] = std::uint32_t(number(source(h, tm)));
+  std::vector<std::uint32_t> fill(a.offset.begin(), a.offset.end() - 1);
+  for(const auto& st : ends) {
+    a.neighbour[fill[st[0]]++] = st[1];
+    a.neighbour[fill[st[1]]++] = st[0];
+  }
   return a;
 }
 
