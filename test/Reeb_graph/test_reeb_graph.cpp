@@ -304,8 +304,11 @@ TEST_CASE("parallel classification and tracing give the sequential result, bit f
   bowtie.add_face(v[0], v[1], v[2]);
   bowtie.add_face(v[0], v[3], v[4]);
   std::string sequential_error, parallel_error;
-  try { CGAL::Reeb_graph_builder<Mesh> b(bowtie); } catch(const CGAL::Reeb_graph_error& e) { sequential_error = e.what(); }
-  try { CGAL::Reeb_graph_builder<Mesh, CGAL::Default, CGAL::Parallel_if_available_tag> b(bowtie); }
+  auto bowtie_f = bowtie.add_property_map<Mesh::Vertex_index, double>("v:f", 0).first;
+  Graph none;
+  try { CGAL::Reeb_graph_builder<Mesh>{bowtie}(bowtie_f, none); }
+  catch(const CGAL::Reeb_graph_error& e) { sequential_error = e.what(); }
+  try { CGAL::Reeb_graph_builder<Mesh, CGAL::Default, CGAL::Parallel_if_available_tag>{bowtie}(bowtie_f, none); }
   catch(const CGAL::Reeb_graph_error& e) { parallel_error = e.what(); }
   CHECK(sequential_error == "vertex 0 is not manifold (its faces form several fans)");
   CHECK(parallel_error == sequential_error);

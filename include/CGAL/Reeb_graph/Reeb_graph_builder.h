@@ -55,9 +55,10 @@ struct Reeb_graph_step_times
 \ingroup PkgReebGraphRef
 
 Computes Reeb graphs of scalar functions on one triangle mesh. The work that depends on the
-mesh only is done once, in the constructor: validation, and a private copy of the mesh unless
-it is a `Surface_mesh<Point_3>` read through its own points and indices, which is then read in
-place. Each call classifies the vertices, traces the critical contours, copies the faces
+mesh only is done once, in the constructor: validation of the faces and the indices, and a
+private copy of the mesh unless it is a `Surface_mesh<Point_3>` read through its own points and
+indices, which is then read in place. Each call classifies the vertices (the walk around each
+vertex also finds the non-manifold ones), traces the critical contours, copies the faces
 around the contours and the critical points (into buffers kept from one call to the next),
 cuts them along the contours, labels the patches and assembles the graph. The cut of the whole
 mesh is made only when asked for (`cut_mesh()`). This is the tool for time-varying
@@ -93,14 +94,14 @@ public:
         \cgalParamDefault{an automatically indexed internal map} \cgalParamNEnd
       \cgalParamNBegin{geom_traits} \cgalParamDescription{an instance of `Traits`} \cgalParamNEnd
     \cgalNamedParamsEnd
-    \throws Reeb_graph_error if a face is not a triangle or a vertex is not manifold.
+    \throws Reeb_graph_error if a face is not a triangle. (Non-manifold vertices are found by the
+            classification, on the first computation.)
   */
   template <class NamedParameters = parameters::Default_named_parameters>
   explicit Reeb_graph_builder(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
     : traits_(parameters::choose_parameter<Traits>(parameters::get_parameter(np, internal_np::geom_traits)))
   {
     prepare_input(tm, np);
-    check_manifold_vertices();
   }
 
   /*!
@@ -108,7 +109,7 @@ public:
     the mesh to a number type convertible to `Traits::FT`) into `rg`, which is cleared first.
     Its type is `Reeb_graph<TriangleMesh, Traits>` or any `boost::adjacency_list` with the
     same bundles.
-    \throws Reeb_graph_error if `f` is not finite at a vertex.
+    \throws Reeb_graph_error if `f` is not finite at a vertex or a vertex is not manifold.
   */
   template <class VertexScalarMap, class ReebGraph>
   void operator()(VertexScalarMap f, ReebGraph& rg)
@@ -126,6 +127,7 @@ public:
     order.assign(input_vertex_, f);
     lap(times_.order);
     Reeb_graph_internal::classify_vertices<ConcurrencyTag>(base(), order, classes_);
+    check_manifold_vertices();
     lap(times_.classify);
     // Only the saddles are sorted (O(s log s)), for the hierarchy; the graph needs no order.
     saddles_by_value_.clear();
@@ -306,25 +308,22 @@ private:
   const Cut_mesh& base() const { return input_mesh_ ? *input_mesh_ : own_copy_; }
 
   // A vertex whose faces form several fans around it has no single link to classify: the
-  // walk around it misses halfedges, or (open fans linked through the border) meets the
-  // border more than once. The walks of manifold vertices cover every halfedge once.
+  // walk around it (made by the classification) misses halfedges, or (open fans linked
+  // through the border) meets the border more than once. The walks of manifold vertices
+  // cover every halfedge once.
   void check_manifold_vertices() const
   {
     const Cut_mesh& m = base();
     std::size_t walked = 0;
-    for(auto v : vertices(m)) {
-      std::size_t around = 0, borders = 0;
-      if(halfedge(v, m) != Cut_mesh::null_halfedge())
-        for(auto h : halfedges_around_target(halfedge(v, m), m)) { ++around; borders += is_border(h, m); }
-      if(borders > 1) throw_not_manifold(v);
-      walked += around;
+    for(std::size_t v = 0; v < classes_.size(); ++v) {
+      if(classes_[v].several_borders) throw_not_manifold(vertex_descriptor(typename Cut_mesh::size_type(v)));
+      walked += classes_[v].rotation;
     }
     if(walked == num_halfedges(m)) return;
     std::vector<std::size_t> incoming(num_vertices(m), 0);
     for(auto h : halfedges(m)) ++incoming[std::size_t(target(h, m))];
     for(auto v : vertices(m))
-      if(incoming[std::size_t(v)] != (halfedge(v, m) == Cut_mesh::null_halfedge() ? 0 : halfedges_around_target(halfedge(v, m), m).size()))
-        throw_not_manifold(v);
+      if(incoming[std::size_t(v)] != classes_[std::size_t(v)].rotation) throw_not_manifold(v);
   }
 
   [[noreturn]] static void throw_not_manifold(vertex_descriptor v)

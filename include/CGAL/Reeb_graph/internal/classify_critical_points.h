@@ -12,6 +12,7 @@
 #include <CGAL/boost/graph/iterator.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace CGAL {
@@ -23,6 +24,10 @@ struct Vertex_class
   int multiplicity = 0;
   bool on_border = false;
   bool isolated = false;   // no incident face: not part of the surface
+  // For the manifold check: the halfedges met around the vertex, and whether two of them are
+  // on the border (the faces then form several fans).
+  bool several_borders = false;
+  std::uint32_t rotation = 0;
 };
 
 // The incoming halfedge of `v` that ends its rotation: for a border vertex the one on the
@@ -56,8 +61,11 @@ Vertex_class classify_vertex(typename boost::graph_traits<Mesh>::vertex_descript
   do {
     const auto h_next = opposite(next(h, m), m);
     const bool next_lower = order.less(std::size_t(source(h_next, m)), iv);
-    if(is_border(h, m)) c.on_border = true;
-    else {
+    ++c.rotation;
+    if(is_border(h, m)) {
+      if(c.on_border) c.several_borders = true;
+      c.on_border = true;
+    } else {
       if(!any_face) { first_lower = h_lower; any_face = true; }
       if(h_lower != next_lower) ++changes;
     }
