@@ -60,29 +60,25 @@ struct Outside_patches
 
 // Labels the connected components of the faces of `input` that are not in `part`, numbered in
 // the order of their first face; returns the number of labels.
-// A union-find over the faces in index order, not a search: connected_components with the
+// A union-find over the edges in index order, not a search: connected_components with the
 // edges of the part as constraints searches in an order that the many short constraints make
 // cache-unfriendly (2.3 times slower on a torus of 2M faces).
 template <class Mesh>
 std::size_t label_faces_outside(const Mesh& input, const Index_subset& part, std::vector<std::uint32_t>& label)
 {
-  // The root of a set is its first face: parent[f] <= f always.
+  // The root of a set is its first face: parent[f] <= f always. The two faces of an edge are
+  // read from one place (its two halfedges), so the pass reads the mesh in memory order.
   label.resize(num_faces(input));
   std::iota(label.begin(), label.end(), std::uint32_t(0));
   auto find = [&label](std::uint32_t x) { while(label[x] != x) x = label[x] = label[label[x]]; return x; };
-  for(auto f : faces(input)) {
-    if(part.contains(f)) continue;
-    std::uint32_t root = std::uint32_t(f);   // a root until joined to an earlier face
-    const auto h0 = halfedge(f, input);
-    for(auto h : {h0, next(h0, input), prev(h0, input)}) {
-      const auto o = opposite(h, input);
-      if(is_border(o, input)) continue;
-      const std::uint32_t g(face(o, input));
-      if(g > f || part.contains(g)) continue;
-      const std::uint32_t r = find(g);
-      if(r < root) { label[root] = r; root = r; }
-      else if(r > root) label[r] = root;
-    }
+  for(auto e : edges(input)) {
+    const auto h = halfedge(e, input), o = opposite(h, input);
+    if(is_border(h, input) || is_border(o, input)) continue;
+    const std::uint32_t f(face(h, input)), g(face(o, input));
+    if(part.contains(f) || part.contains(g)) continue;
+    const std::uint32_t a = find(f), b = find(g);
+    if(a < b) label[b] = a;
+    else if(b < a) label[a] = b;
   }
   // In index order the parent of a face is already a label when the face is reached.
   std::uint32_t labels = 0;
