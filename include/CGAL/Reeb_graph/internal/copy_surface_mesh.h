@@ -10,6 +10,7 @@
 
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -53,11 +54,14 @@ void copy_surface_mesh(const SourceMesh& from, Surface_mesh<P>& to, PointOf poin
 }
 
 // A subset of the indices [0, n) of a mesh's elements, numbered in the order they are added.
-// The table from indices to numbers is calloc'ed, so that the pages it never touches cost
-// nothing: filling and clearing it is proportional to the subset, not to n.
+// Membership is a bitmap, calloc'ed: n / 8 bytes of which only the touched pages cost anything.
+// The numbers are in a hash table the size of the subset: a table indexed by element would
+// take a page fault for almost every member of a subset scattered over the mesh (a contour
+// crosses every row of a grid), which cost more than the cut of a short contour itself.
 class Index_subset
 {
-  struct Free { void operator()(std::uint32_t* p) const { std::free(p); } };
+  struct Free { void operator()(std::uint64_t* p) const { std::free(p); } };
+  struct Slot { std::uint32_t index_plus_one, number; };   // index_plus_one == 0: empty
 
 public:
   Index_subset() = default;
@@ -75,28 +79,56 @@ public:
   // Empties the subset, of indices below `n` from now on.
   void reset(std::size_t n)
   {
-    for(std::uint32_t i : members_) table_[i] = 0;
+    for(std::uint32_t i : members_) bits_[i >> 6] &= ~(std::uint64_t(1) << (i & 63));
     members_.clear();
+    std::fill(slots_.begin(), slots_.end(), Slot{0, 0});
     if(n == size_) return;
-    table_.reset(n == 0 ? nullptr : static_cast<std::uint32_t*>(std::calloc(n, sizeof(std::uint32_t))));
-    if(n != 0 && !table_) throw std::bad_alloc();
+    const std::size_t words = (n + 63) / 64;
+    bits_.reset(n == 0 ? nullptr : static_cast<std::uint64_t*>(std::calloc(words, sizeof(std::uint64_t))));
+    if(n != 0 && !bits_) throw std::bad_alloc();
     size_ = n;
   }
-  // Adds index i if it is not in the subset yet; returns its number.
-  std::size_t insert(std::size_t i)
+  // Adds index i if it is not in the subset yet.
+  void insert(std::size_t i)
   {
-    if(table_[i] == 0) { members_.push_back(std::uint32_t(i)); table_[i] = std::uint32_t(members_.size()); }
-    return table_[i] - 1;
+    if(contains(i)) return;
+    bits_[i >> 6] |= std::uint64_t(1) << (i & 63);
+    members_.push_back(std::uint32_t(i));
+    if(2 * members_.size() > slots_.size()) rehash();
+    else place(std::uint32_t(i), std::uint32_t(members_.size() - 1));
   }
-  bool contains(std::size_t i) const { return table_[i] != 0; }
-  std::size_t number(std::size_t i) const { return table_[i] - 1; }   // i must be in the subset
+  bool contains(std::size_t i) const { return (bits_[i >> 6] >> (i & 63)) & 1; }
+  std::size_t number(std::size_t i) const   // i must be in the subset
+  {
+    for(std::size_t k = slot_of(std::uint32_t(i));; k = (k + 1) & (slots_.size() - 1))
+      if(slots_[k].index_plus_one == i + 1) return slots_[k].number;
+  }
   std::size_t size() const { return members_.size(); }
   const std::vector<std::uint32_t>& members() const { return members_; }   // by number
 
 private:
-  std::unique_ptr<std::uint32_t[], Free> table_;
+  std::size_t slot_of(std::uint32_t i) const { return std::size_t((i * 2654435769u) >> shift_); }
+  void place(std::uint32_t i, std::uint32_t number)
+  {
+    std::size_t k = slot_of(i);
+    while(slots_[k].index_plus_one != 0) k = (k + 1) & (slots_.size() - 1);
+    slots_[k] = {i + 1, number};
+  }
+  // At most half full: twice the room, and every member placed again.
+  void rehash()
+  {
+    std::size_t capacity = 64;
+    shift_ = 26;
+    while(capacity < 4 * members_.size()) { capacity *= 2; --shift_; }
+    slots_.assign(capacity, Slot{0, 0});
+    for(std::size_t k = 0; k < members_.size(); ++k) place(members_[k], std::uint32_t(k));
+  }
+
+  std::unique_ptr<std::uint64_t[], Free> bits_;
   std::size_t size_ = 0;
   std::vector<std::uint32_t> members_;
+  std::vector<Slot> slots_;
+  int shift_ = 26;   // 32 - log2(slots_.size())
 };
 
 // Makes `to` the part of `from` (a Surface_mesh without removed elements) made of the faces
