@@ -124,7 +124,14 @@ public:
       slot = std::chrono::duration<double>(now - t).count();
       t = now;
     };
-    order.assign(input_vertex_, f);
+    try { order.assign(input_vertex_, f); }
+    catch(const Reeb_graph_error&) {
+      // The mesh's errors come first: its check rides on the classification, which any
+      // order of the vertices drives.
+      Reeb_graph_internal::classify_vertices<ConcurrencyTag>(base(), Index_order(), classes_);
+      check_manifold_vertices();
+      throw;
+    }
     lap(times_.order);
     Reeb_graph_internal::classify_vertices<ConcurrencyTag>(base(), order, classes_);
     check_manifold_vertices();
@@ -236,6 +243,7 @@ public:
 
 private:
   typedef typename Cut_mesh::Vertex_index vertex_descriptor;
+  struct Index_order { bool less(std::size_t a, std::size_t b) const { return a < b; } };
 
   // The steps read the input itself when it is a Surface_mesh of the traits' points whose
   // points and indices are the internal ones; any other input is copied once, here.
