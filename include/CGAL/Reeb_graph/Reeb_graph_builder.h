@@ -126,15 +126,12 @@ public:
     };
     try { order.assign(input_vertex_, f); }
     catch(const Reeb_graph_error&) {
-      // The mesh's errors come first: its check rides on the classification, which any
-      // order of the vertices drives.
-      Reeb_graph_internal::classify_vertices<ConcurrencyTag>(base(), Index_order(), classes_);
-      check_manifold_vertices();
+      // The mesh's errors come first: any order of the vertices drives its check.
+      classify_checking_mesh(Index_order());
       throw;
     }
     lap(times_.order);
-    Reeb_graph_internal::classify_vertices<ConcurrencyTag>(base(), order, classes_);
-    check_manifold_vertices();
+    classify_checking_mesh(order);
     lap(times_.classify);
     // Only the saddles are sorted (O(s log s)), for the hierarchy; the graph needs no order.
     saddles_by_value_.clear();
@@ -314,6 +311,14 @@ private:
 
   // The uncut mesh the steps read: the input or its private copy.
   const Cut_mesh& base() const { return input_mesh_ ? *input_mesh_ : own_copy_; }
+
+  // The classification's walk around every vertex is also the check that the mesh is manifold.
+  template <class Order>
+  void classify_checking_mesh(const Order& order)
+  {
+    Reeb_graph_internal::classify_vertices<ConcurrencyTag>(base(), order, classes_);
+    check_manifold_vertices();
+  }
 
   // A vertex whose faces form several fans around it has no single link to classify: the
   // walk around it (made by the classification) misses halfedges, or (open fans linked

@@ -92,8 +92,7 @@ inline std::size_t persistent_extrema(const Vertex_adjacency& adj, const std::ve
 // the order of the visits, which is that of the new values. The sweep visits the vertices in
 // its order when they are reached; only those reached after the sweep has passed them (the
 // removed basins) wait in a priority queue, so that the visits are in the order of a full
-// priority flood at the cost of a scan.
-// `position` is the inverse of `sweep`.
+// priority flood at the cost of a scan. `position` is the inverse of `sweep`.
 template <class Order>
 void flood(const Vertex_adjacency& adj, const std::vector<char>& keep, std::vector<double>& g, const Order& before,
            const std::vector<std::size_t>& sweep, const std::vector<std::uint32_t>& position,
