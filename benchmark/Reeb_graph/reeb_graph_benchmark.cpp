@@ -132,10 +132,18 @@ struct Options
   int profile_repeat = 3;
   bool profile_cc = false;
   bool profile_parallel = false;   // a builder with Parallel_if_available_tag
+  bool profile_child = false;      // each repeat in a forked child, as the benchmark runs it
 };
 
 // ------------------------------------------------------------------------------------------
 // Memory: /proc/self/status of the child that runs one configuration
+
+long minor_page_faults()
+{
+  struct rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return long(u.ru_minflt);
+}
 
 double cpu_seconds()
 {
@@ -511,9 +519,10 @@ std::string signature_arcs(const Graph& rg)
 }
 
 template <class ConcurrencyTag = CGAL::Sequential_tag>
-void job_ours(const Mesh& mesh, Scalar_map f, bool signature, Kv& kv)
+void job_ours(const Mesh& mesh, Scalar_map f, bool signature, Kv& kv, bool whole_cut_size = true)
 {
   const long base = memory_baseline_kb();
+  const long faults0 = minor_page_faults();
   const double c0 = cpu_seconds();
   const double t0 = now_seconds();
   CGAL::Reeb_graph_builder<Mesh, CGAL::Default, ConcurrencyTag> builder(mesh);
@@ -522,6 +531,7 @@ void job_ours(const Mesh& mesh, Scalar_map f, bool signature, Kv& kv)
   builder(f, rg);
   const double t2 = now_seconds();
   kv.put_double("cpu", cpu_seconds() - c0);
+  kv.put("page_faults", minor_page_faults() - faults0);
   kv.put("peak_kb", memory_peak_above_kb(base));
   const auto& st = builder.step_times();
   kv.put_double("setup", t1 - t0);
@@ -540,8 +550,10 @@ void job_ours(const Mesh& mesh, Scalar_map f, bool signature, Kv& kv)
   kv.put("saddle_nodes", saddle_nodes);
   kv.put("contours", builder.number_of_critical_contours());
   kv.put("L", builder.critical_contour_length());
-  kv.put("cut_vertices", num_vertices(builder.cut_mesh()));
-  kv.put("cut_faces", num_faces(builder.cut_mesh()));
+  if(whole_cut_size) {   // made on demand: after the timing
+    kv.put("cut_vertices", num_vertices(builder.cut_mesh()));
+    kv.put("cut_faces", num_faces(builder.cut_mesh()));
+  }
   if(signature) {
     kv.put("sig_nodes", signature_nodes(rg));
     kv.put("sig_arcs", signature_arcs(rg));
@@ -1955,7 +1967,17 @@ int run_profile(const Options& o)
       std::cout << "cc on a copy: " << kc.os.str().substr(0, 80) << std::endl;
     }
   }
-  if(o.profile_parallel) profile_builder<CGAL::Parallel_if_available_tag>(o, mesh, f);
+  if(o.profile_child) {
+    // As the benchmark measures it: a fresh process whose allocations fault their pages in.
+    for(int r = 0; r < o.profile_repeat; ++r) {
+      Child_result res = run_in_child([&](Kv& kv) { job_ours(mesh, f, false, kv, false); }, 600, o.mem_limit_gb);
+      std::cout << "setup " << res.str("setup");
+      for(const char* k : {"order", "classify", "trace", "cut", "patches", "assemble"}) std::cout << " " << k << " " << res.str(k);
+      std::cout << " total " << res.str("seconds") << " L " << res.str("L") << " nodes " << res.str("nodes")
+                << " page_faults " << res.str("page_faults") << " peak_kb " << res.str("peak_kb") << std::endl;
+    }
+  }
+  else if(o.profile_parallel) profile_builder<CGAL::Parallel_if_available_tag>(o, mesh, f);
   else profile_builder<CGAL::Sequential_tag>(o, mesh, f);
   return 0;
 }
@@ -2142,6 +2164,7 @@ int main(int argc, char** argv)
     else if(a == "--repeat") opt.profile_repeat = std::atoi(value().c_str());
     else if(a == "--profile-cc") opt.profile_cc = true;
     else if(a == "--parallel") opt.profile_parallel = true;
+    else if(a == "--child") opt.profile_child = true;
     else if(a == "--sections") opt.sections = parse_sections(value());
     else if(a == "--function-budget") opt.function_budget = std::atof(value().c_str());
     else if(a == "--frames") opt.frames = std::max(1, std::atoi(value().c_str()));
@@ -2150,7 +2173,7 @@ int main(int argc, char** argv)
                 << " [--quick] [--out DIR] [--data DIR] [--no-vtk] [--only SUBSTRING] [--max-n N] [--vtk-budget S]"
                    " [--incremental-budget S] [--mem-limit-gb G] [--max-L L]\n"
                    "         [--sections graph,functions,frames] [--function-budget S] [--frames K]\n       "
-                << argv[0] << " --profile torus:N|loop:NAME:LEVELS|FILE [--function smooth|noisy|pruned] [--repeat K] [--profile-cc] [--parallel]\n";
+                << argv[0] << " --profile torus:N|loop:NAME:LEVELS|FILE [--function smooth|noisy|pruned] [--repeat K] [--profile-cc] [--parallel] [--child]\n";
       return 2;
     }
   }

@@ -491,6 +491,14 @@ TEST_CASE("library: a face that is not a triangle is an error")
   m.add_face(a, b, c, d);
   const std::string error = error_of([&] { compute(m, std::vector<double>{0, 1, 2, 3}); });
   CHECK(error.find("not triangles") != std::string::npos);
+  // Read in place, the mesh is checked by the first computation, before the function;
+  // copied (through a vertex index map), it is checked by the constructor.
+  CGAL::Reeb_graph_builder<Mesh> builder(m);
+  const std::vector<double> bad{0, 1, std::numeric_limits<double>::quiet_NaN(), 3};
+  Graph rg;
+  CHECK_EQUAL(error_of([&] { builder(boost::make_iterator_property_map(bad.cbegin(), get(boost::vertex_index, m)), rg); }), error);
+  CHECK_EQUAL(error_of([&] { CGAL::Reeb_graph_builder<Mesh> copied(m, CGAL::parameters::vertex_index_map(get(boost::vertex_index, m))); }),
+              error);
 }
 
 TEST_CASE("library: NaN or infinite value at one vertex is an error naming the vertex")

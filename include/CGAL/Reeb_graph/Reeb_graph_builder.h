@@ -55,10 +55,10 @@ struct Reeb_graph_step_times
 \ingroup PkgReebGraphRef
 
 Computes Reeb graphs of scalar functions on one triangle mesh. The work that depends on the
-mesh only is done once, in the constructor: validation of the faces and the indices, and a
-private copy of the mesh unless it is a `Surface_mesh<Point_3>` read through its own points and
-indices, which is then read in place. Each call classifies the vertices (the walk around each
-vertex also finds the non-manifold ones), traces the critical contours, copies the faces
+mesh only is done once, in the constructor: validation of the indices, and a private copy of
+the mesh (with a check of its faces) unless it is a `Surface_mesh<Point_3>` read through its own
+points and indices, which is then read in place. Each call classifies the vertices (the walk
+around each vertex also finds the non-manifold ones and the faces that are not triangles), traces the critical contours, copies the faces
 around the contours and the critical points (into buffers kept from one call to the next),
 cuts them along the contours, labels the patches and assembles the graph. The cut of the whole
 mesh is made only when asked for (`cut_mesh()`). This is the tool for time-varying
@@ -94,8 +94,9 @@ public:
         \cgalParamDefault{an automatically indexed internal map} \cgalParamNEnd
       \cgalParamNBegin{geom_traits} \cgalParamDescription{an instance of `Traits`} \cgalParamNEnd
     \cgalNamedParamsEnd
-    \throws Reeb_graph_error if a face is not a triangle. (Non-manifold vertices are found by the
-            classification, on the first computation.)
+    \throws Reeb_graph_error if a face of a mesh that is copied is not a triangle. (The faces of
+            a mesh read in place and the non-manifold vertices are checked by the classification,
+            on the first computation.)
   */
   template <class NamedParameters = parameters::Default_named_parameters>
   explicit Reeb_graph_builder(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
@@ -109,7 +110,8 @@ public:
     the mesh to a number type convertible to `Traits::FT`) into `rg`, which is cleared first.
     Its type is `Reeb_graph<TriangleMesh, Traits>` or any `boost::adjacency_list` with the
     same bundles.
-    \throws Reeb_graph_error if `f` is not finite at a vertex or a vertex is not manifold.
+    \throws Reeb_graph_error if a face is not a triangle, a vertex is not manifold, or `f` is not
+            finite at a vertex (in this order of precedence).
   */
   template <class VertexScalarMap, class ReebGraph>
   void operator()(VertexScalarMap f, ReebGraph& rg)
@@ -247,7 +249,6 @@ private:
   template <class NamedParameters>
   void prepare_input(const TriangleMesh& tm, const NamedParameters& np)
   {
-    if(!is_triangle_mesh(tm)) throw Reeb_graph_error("the mesh has faces that are not triangles");
     auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
                                             get_const_property_map(vertex_point, tm));
     auto vim = get_initialized_vertex_index_map(tm, np);
@@ -264,6 +265,7 @@ private:
         return;
       }
     }
+    if(!is_triangle_mesh(tm)) throw_not_triangle_mesh();
     copy_faces(tm, vpm, vim);
   }
 
@@ -328,15 +330,25 @@ private:
   {
     const Cut_mesh& m = base();
     std::size_t walked = 0;
-    for(std::size_t v = 0; v < classes_.size(); ++v) {
-      if(classes_[v].several_borders) throw_not_manifold(vertex_descriptor(typename Cut_mesh::size_type(v)));
-      walked += classes_[v].rotation;
+    bool non_triangle = false;
+    for(const Reeb_graph_internal::Vertex_class& c : classes_) {
+      walked += c.rotation;
+      non_triangle = non_triangle || c.non_triangle;
     }
+    // The walks met every face unless a vertex is not manifold: only then look at all faces.
+    if(non_triangle || (walked != num_halfedges(m) && !is_triangle_mesh(m))) throw_not_triangle_mesh();
+    for(std::size_t v = 0; v < classes_.size(); ++v)
+      if(classes_[v].several_borders) throw_not_manifold(vertex_descriptor(typename Cut_mesh::size_type(v)));
     if(walked == num_halfedges(m)) return;
     std::vector<std::size_t> incoming(num_vertices(m), 0);
     for(auto h : halfedges(m)) ++incoming[std::size_t(target(h, m))];
     for(auto v : vertices(m))
       if(incoming[std::size_t(v)] != classes_[std::size_t(v)].rotation) throw_not_manifold(v);
+  }
+
+  [[noreturn]] static void throw_not_triangle_mesh()
+  {
+    throw Reeb_graph_error("the mesh has faces that are not triangles");
   }
 
   [[noreturn]] static void throw_not_manifold(vertex_descriptor v)

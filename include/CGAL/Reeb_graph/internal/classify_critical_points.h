@@ -27,6 +27,7 @@ struct Vertex_class
   // For the manifold check: the halfedges met around the vertex, and whether two of them are
   // on the border (the faces then form several fans).
   bool several_borders = false;
+  bool non_triangle = false;   // a face around the vertex is not a triangle
   std::uint32_t rotation = 0;
 };
 
@@ -59,13 +60,14 @@ Vertex_class classify_vertex(typename boost::graph_traits<Mesh>::vertex_descript
   auto h = h0;
   bool h_lower = order.less(std::size_t(source(h, m)), iv);
   do {
-    const auto h_next = opposite(next(h, m), m);
+    const auto g = next(h, m), h_next = opposite(g, m);
     const bool next_lower = order.less(std::size_t(source(h_next, m)), iv);
     ++c.rotation;
     if(is_border(h, m)) {
       if(c.on_border) c.several_borders = true;
       c.on_border = true;
     } else {
+      if(next(next(g, m), m) != h) c.non_triangle = true;
       if(!any_face) { first_lower = h_lower; any_face = true; }
       if(h_lower != next_lower) ++changes;
     }
