@@ -17,9 +17,9 @@ import sys
 from collections import Counter, defaultdict
 
 STEPS = [
-    ("setup", re.compile(r"Reeb_graph_builder<.*>::(copy_input|check_manifold_vertices|Reeb_graph_builder)")),
+    ("setup", re.compile(r"Reeb_graph_builder<.*>::(copy_input|Reeb_graph_builder)")),
     ("order", re.compile(r"Vertex_order<.*>::assign")),
-    ("classify", re.compile(r"classify_vertices|classify_vertex<")),
+    ("classify", re.compile(r"classify_vertices|classify_vertex<|check_mesh")),
     ("trace", re.compile(r"trace_saddle_contours|follow_level|saddles_in_processing_order")),
     ("cut", re.compile(r"Contour_cutter<")),
     ("patches", re.compile(r"label_patches")),

@@ -318,28 +318,22 @@ private:
   template <class Order>
   void classify_checking_mesh(const Order& order)
   {
-    Reeb_graph_internal::classify_vertices<ConcurrencyTag>(base(), order, classes_);
-    check_manifold_vertices();
+    check_mesh(Reeb_graph_internal::classify_vertices<ConcurrencyTag>(base(), order, classes_));
   }
 
   // A vertex whose faces form several fans around it has no single link to classify: the
   // walk around it (made by the classification) misses halfedges, or (open fans linked
   // through the border) meets the border more than once. The walks of manifold vertices
-  // cover every halfedge once.
-  void check_manifold_vertices() const
+  // cover every halfedge once, so they also meet every face.
+  void check_mesh(const Reeb_graph_internal::Vertex_walks& walks) const
   {
     const Cut_mesh& m = base();
-    std::size_t walked = 0;
-    bool non_triangle = false;
-    for(const Reeb_graph_internal::Vertex_class& c : classes_) {
-      walked += c.rotation;
-      non_triangle = non_triangle || c.non_triangle;
-    }
-    // The walks met every face unless a vertex is not manifold: only then look at all faces.
-    if(non_triangle || (walked != num_halfedges(m) && !is_triangle_mesh(m))) throw_not_triangle_mesh();
-    for(std::size_t v = 0; v < classes_.size(); ++v)
-      if(classes_[v].several_borders) throw_not_manifold(vertex_descriptor(typename Cut_mesh::size_type(v)));
-    if(walked == num_halfedges(m)) return;
+    const bool all_walked = walks.halfedges == num_halfedges(m);
+    if(walks.non_triangle || (!all_walked && !is_triangle_mesh(m))) throw_not_triangle_mesh();
+    if(walks.several_borders)
+      for(std::size_t v = 0; v < classes_.size(); ++v)
+        if(classes_[v].several_borders) throw_not_manifold(vertex_descriptor(typename Cut_mesh::size_type(v)));
+    if(all_walked) return;
     std::vector<std::size_t> incoming(num_vertices(m), 0);
     for(auto h : halfedges(m)) ++incoming[std::size_t(target(h, m))];
     for(auto v : vertices(m))

@@ -11,6 +11,7 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -27,8 +28,16 @@ struct Vertex_class
   // For the manifold check: the halfedges met around the vertex, and whether two of them are
   // on the border (the faces then form several fans).
   bool several_borders = false;
-  bool non_triangle = false;   // a face around the vertex is not a triangle
   std::uint32_t rotation = 0;
+};
+
+// What the walks around all the vertices met: their halfedges (each one once when every vertex
+// is manifold), whether a face they crossed is not a triangle, and whether a vertex met the
+// border twice.
+struct Vertex_walks
+{
+  std::size_t halfedges = 0;
+  bool non_triangle = false, several_borders = false;
 };
 
 // The incoming halfedge of `v` that ends its rotation: for a border vertex the one on the
@@ -49,7 +58,7 @@ last_incoming_halfedge(typename boost::graph_traits<Mesh>::vertex_descriptor v, 
 // (the count does not depend on where the rotation starts).
 template <class Mesh, class Order>
 Vertex_class classify_vertex(typename boost::graph_traits<Mesh>::vertex_descriptor v,
-                             const Mesh& m, const Order& order)
+                             const Mesh& m, const Order& order, bool& non_triangle)
 {
   Vertex_class c;
   const auto h0 = halfedge(v, m);
@@ -67,7 +76,7 @@ Vertex_class classify_vertex(typename boost::graph_traits<Mesh>::vertex_descript
       if(c.on_border) c.several_borders = true;
       c.on_border = true;
     } else {
-      if(next(next(g, m), m) != h) c.non_triangle = true;
+      if(next(next(g, m), m) != h) non_triangle = true;
       if(!any_face) { first_lower = h_lower; any_face = true; }
       if(h_lower != next_lower) ++changes;
     }
@@ -92,13 +101,29 @@ Vertex_class classify_vertex(typename boost::graph_traits<Mesh>::vertex_descript
 // Classification of all vertices, indexed by vertex index; each vertex depends on its star
 // only, so the parallel version gives the same result.
 template <class ConcurrencyTag, class Mesh, class Order>
-void classify_vertices(const Mesh& m, const Order& order, std::vector<Vertex_class>& classes)
+Vertex_walks classify_vertices(const Mesh& m, const Order& order, std::vector<Vertex_class>& classes)
 {
   typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
-  classes.assign(num_vertices(m), Vertex_class());
-  for_each_index<ConcurrencyTag>(classes.size(), [&](std::size_t i) {
-    classes[i] = classify_vertex(vertex_descriptor(typename Mesh::size_type(i)), m, order);
+  classes.resize(num_vertices(m));   // every entry is written below
+  std::atomic<std::size_t> halfedges(0);
+  std::atomic<bool> non_triangle(false), several_borders(false);
+  for_each_range<ConcurrencyTag>(classes.size(), [&](std::size_t begin, std::size_t end) {
+    std::size_t walked = 0;
+    bool bad_face = false, bad_border = false;
+    for(std::size_t i = begin; i != end; ++i) {
+      classes[i] = classify_vertex(vertex_descriptor(typename Mesh::size_type(i)), m, order, bad_face);
+      walked += classes[i].rotation;
+      bad_border = bad_border || classes[i].several_borders;
+    }
+    halfedges += walked;
+    if(bad_face) non_triangle = true;
+    if(bad_border) several_borders = true;
   });
+  Vertex_walks walks;
+  walks.halfedges = halfedges;
+  walks.non_triangle = non_triangle;
+  walks.several_borders = several_borders;
+  return walks;
 }
 
 } // namespace Reeb_graph_internal
