@@ -41,7 +41,7 @@ template <class Less>
 struct Sweep_order
 {
   const std::vector<double>& f;
-  const std::vector<std::size_t>& id;
+  const std::vector<std::uint32_t>& id;
   Less less;
   bool upward;
   bool operator()(std::size_t a, std::size_t b) const
@@ -95,8 +95,8 @@ inline std::size_t persistent_extrema(const Vertex_adjacency& adj, const std::ve
 // priority flood at the cost of a scan. `position` is the inverse of `sweep`.
 template <class Order>
 void flood(const Vertex_adjacency& adj, const std::vector<char>& keep, std::vector<double>& g, const Order& before,
-           const std::vector<std::size_t>& sweep, const std::vector<std::uint32_t>& position,
-           std::vector<std::size_t>& visited)
+           const std::vector<std::uint32_t>& sweep, const std::vector<std::uint32_t>& position,
+           std::vector<std::uint32_t>& visited)
 {
   const std::size_t n = adj.size();
   // A reached vertex keeps its value until it is visited: the queue holds it with its value,
@@ -110,19 +110,19 @@ void flood(const Vertex_adjacency& adj, const std::vector<char>& keep, std::vect
   const double towards = before.upward ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
   visited.clear();
   std::size_t i = 0;
-  auto visit = [&](std::size_t v) {
+  auto visit = [&](std::uint32_t v) {
     if(!visited.empty() && !before(visited.back(), v)) g[v] = std::nextafter(g[visited.back()], towards);
     visited.push_back(v);
     for(std::size_t k = adj.offset[v]; k < adj.offset[v + 1]; ++k) {
-      const std::size_t u = adj.neighbour[k];
+      const std::uint32_t u = adj.neighbour[k];
       if(!reached[u]) {
         reached[u] = 1;
-        if(position[u] < i) passed.push({g[u], std::uint32_t(before.id[u]), std::uint32_t(u)});
+        if(position[u] < i) passed.push({g[u], before.id[u], u});
       }
     }
   };
   while(true) {
-    if(!passed.empty()) { const std::size_t v = passed.top().vertex; passed.pop(); visit(v); continue; }
+    if(!passed.empty()) { const std::uint32_t v = passed.top().vertex; passed.pop(); visit(v); continue; }
     while(i < n && !reached[sweep[i]]) ++i;
     if(i == n) break;
     visit(sweep[i]);
@@ -240,7 +240,7 @@ simplify_scalar_function(const TriangleMesh& tm, VertexScalarMap f, VertexValueM
   g = {};
   std::sort(keyed.begin(), keyed.end(),
             [&](const Keyed& a, const Keyed& b) { return less(a.value, a.index, b.value, b.index); });
-  std::vector<std::size_t> id(n);   // by rank
+  std::vector<std::uint32_t> id(n);   // by rank
   std::vector<std::uint32_t> rank(n);
   std::vector<double> h(n);          // the values by rank
   for(std::size_t r = 0; r < n; ++r) {
@@ -264,8 +264,8 @@ simplify_scalar_function(const TriangleMesh& tm, VertexScalarMap f, VertexValueM
   // on their positions.
   const std::size_t max_passes = 100;
   if(result.minima_removed + result.maxima_removed > 0) {
-    std::vector<std::size_t> sweep(n), visited;
-    std::iota(sweep.begin(), sweep.end(), std::size_t(0));
+    std::vector<std::uint32_t> sweep(n), visited;
+    std::iota(sweep.begin(), sweep.end(), std::uint32_t(0));
     std::vector<std::uint32_t> position(n);
     std::iota(position.begin(), position.end(), std::uint32_t(0));
     bool upward = true;
