@@ -1016,7 +1016,8 @@ public:
         for(int r = 0; r < repeats; ++r) {
           Child_result res = run_in_child([&](Kv& kv) { job_ours(mesh, f, r == 0, kv); }, opt_.ours_budget, opt_.mem_limit_gb);
           raw_.row(c, "ours", r, res, "cpu=" + res.str("cpu") + " loops=" + res.str("loops") +
-                                      " saddle_nodes=" + res.str("saddle_nodes") + " cut_faces=" + res.str("cut_faces"));
+                                      " saddle_nodes=" + res.str("saddle_nodes") + " cut_faces=" + res.str("cut_faces") +
+                                      " page_faults=" + res.str("page_faults"));
           if(res.status != "ok") { c.ours_status = res.status; c.ours_message = res.message; break; }
           for(const char* k : {"setup", "order", "classify", "trace", "cut", "patches", "assemble", "seconds", "cpu", "peak_kb"})
             samples[k].push_back(res.num(k));
