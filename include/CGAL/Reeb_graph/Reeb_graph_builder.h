@@ -58,9 +58,10 @@ Computes Reeb graphs of scalar functions on one triangle mesh. The work that dep
 mesh only is done once, in the constructor: validation of the indices, and a private copy of
 the mesh (with a check of its faces) unless it is a `Surface_mesh<Point_3>` read through its own
 points and indices, which is then read in place. Each call classifies the vertices (the walk
-around each vertex also finds the non-manifold ones and the faces that are not triangles), traces the critical contours, copies the faces
-around the contours and the critical points (into buffers kept from one call to the next),
-cuts them along the contours, labels the patches and assembles the graph. The cut of the whole
+around each vertex also finds the non-manifold ones and the faces that are not triangles),
+traces the critical contours, copies the faces around the contours and the critical points
+(into buffers kept from one call to the next), cuts them along the contours, labels the
+patches and assembles the graph. The cut of the whole
 mesh is made only when asked for (`cut_mesh()`). This is the tool for time-varying
 functions; `compute_reeb_graph()` is one call of it.
 
