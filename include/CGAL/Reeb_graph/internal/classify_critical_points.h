@@ -55,7 +55,8 @@ last_incoming_halfedge(typename boost::graph_traits<Mesh>::vertex_descriptor v, 
 // One rotation around v. The halfedges h around v come in link order, and the link edge in
 // face(h) joins source(h) to the source of the next halfedge: a sign change when the level of
 // v separates them. A border halfedge has no face, so for a border vertex the link is a path
-// (the count does not depend on where the rotation starts).
+// (the count does not depend on where the rotation starts). Sets `non_triangle` when a face
+// around v is not a triangle.
 template <class Mesh, class Order>
 Vertex_class classify_vertex(typename boost::graph_traits<Mesh>::vertex_descriptor v,
                              const Mesh& m, const Order& order, bool& non_triangle)
@@ -99,7 +100,8 @@ Vertex_class classify_vertex(typename boost::graph_traits<Mesh>::vertex_descript
 }
 
 // Classification of all vertices, indexed by vertex index; each vertex depends on its star
-// only, so the parallel version gives the same result.
+// only, and the walks' sums do not depend on the ranges, so the parallel version gives the
+// same result.
 template <class ConcurrencyTag, class Mesh, class Order>
 Vertex_walks classify_vertices(const Mesh& m, const Order& order, std::vector<Vertex_class>& classes)
 {
