@@ -25,9 +25,11 @@
 //   reeb_graph_benchmark [--quick] [--out DIR] [--data DIR] [--no-vtk] [--only SUBSTRING]
 //                        [--max-n N] [--vtk-budget S] [--incremental-budget S] [--mem-limit-gb G]
 //                        [--sections graph,functions,frames] [--function-budget S] [--frames K]
-//   reeb_graph_benchmark --profile SPEC [--function smooth|noisy] [--repeat K]
-//       runs only our builder, in this process (for perf / valgrind); SPEC is torus:N,
-//       loop:NAME:LEVELS (Loop subdivision of a shared mesh) or a mesh file.
+//   reeb_graph_benchmark --profile SPEC [--function smooth|noisy|pruned] [--repeat K]
+//                        [--profile-cc] [--parallel] [--child]
+//       runs only our builder, in this process (for perf / valgrind), or with --child in a
+//       forked child per repeat; SPEC is torus:N, loop:NAME:LEVELS (Loop subdivision of a
+//       shared mesh) or a mesh file.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
