@@ -4,6 +4,7 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Reeb_graph.h>
 #include <CGAL/Reeb_graph/mesh_topology.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 
@@ -311,6 +312,18 @@ TEST_CASE("parallel classification and tracing give the sequential result, bit f
   try { CGAL::Reeb_graph_builder<Mesh, CGAL::Default, CGAL::Parallel_if_available_tag>{bowtie}(bowtie_f, none); }
   catch(const CGAL::Reeb_graph_error& e) { parallel_error = e.what(); }
   CHECK(sequential_error == "vertex 0 is not manifold (its faces form several fans)");
+  CHECK(parallel_error == sequential_error);
+  // One quadrilateral in the middle of a mesh classified in many ranges of vertices.
+  Mesh quad = test_meshes::genus_surface(3, 3);
+  CGAL::Euler::join_face(halfedge(Mesh::Edge_index(Mesh::size_type(num_edges(quad) / 2)), quad), quad);
+  quad.collect_garbage();
+  auto quad_f = function_map(quad, test_meshes::height_values(quad, dx, dy, dz));
+  sequential_error = parallel_error = "";
+  try { CGAL::Reeb_graph_builder<Mesh>{quad}(quad_f, none); }
+  catch(const CGAL::Reeb_graph_error& e) { sequential_error = e.what(); }
+  try { CGAL::Reeb_graph_builder<Mesh, CGAL::Default, CGAL::Parallel_if_available_tag>{quad}(quad_f, none); }
+  catch(const CGAL::Reeb_graph_error& e) { parallel_error = e.what(); }
+  CHECK(sequential_error == "the mesh has faces that are not triangles");
   CHECK(parallel_error == sequential_error);
 }
 
