@@ -297,6 +297,16 @@ TEST_CASE("parallel classification and tracing give the sequential result, bit f
     }
   }
   // The parallel builder validates its input as the sequential one does.
+  auto check_same_error = [](const Mesh& m, Mesh::Property_map<Mesh::Vertex_index, double> f, const std::string& expected) {
+    std::string sequential_error, parallel_error;
+    Graph none;
+    try { CGAL::Reeb_graph_builder<Mesh>{m}(f, none); }
+    catch(const CGAL::Reeb_graph_error& e) { sequential_error = e.what(); }
+    try { CGAL::Reeb_graph_builder<Mesh, CGAL::Default, CGAL::Parallel_if_available_tag>{m}(f, none); }
+    catch(const CGAL::Reeb_graph_error& e) { parallel_error = e.what(); }
+    CHECK_EQUAL(sequential_error, expected);
+    CHECK_EQUAL(parallel_error, expected);
+  };
   Mesh bowtie;
   std::vector<Mesh::Vertex_index> v;
   typedef test_meshes::Point Point;
@@ -304,27 +314,14 @@ TEST_CASE("parallel classification and tracing give the sequential result, bit f
     v.push_back(bowtie.add_vertex(p));
   bowtie.add_face(v[0], v[1], v[2]);
   bowtie.add_face(v[0], v[3], v[4]);
-  std::string sequential_error, parallel_error;
-  auto bowtie_f = bowtie.add_property_map<Mesh::Vertex_index, double>("v:f", 0).first;
-  Graph none;
-  try { CGAL::Reeb_graph_builder<Mesh>{bowtie}(bowtie_f, none); }
-  catch(const CGAL::Reeb_graph_error& e) { sequential_error = e.what(); }
-  try { CGAL::Reeb_graph_builder<Mesh, CGAL::Default, CGAL::Parallel_if_available_tag>{bowtie}(bowtie_f, none); }
-  catch(const CGAL::Reeb_graph_error& e) { parallel_error = e.what(); }
-  CHECK(sequential_error == "vertex 0 is not manifold (its faces form several fans)");
-  CHECK(parallel_error == sequential_error);
+  check_same_error(bowtie, bowtie.add_property_map<Mesh::Vertex_index, double>("v:f", 0).first,
+                   "vertex 0 is not manifold (its faces form several fans)");
   // One quadrilateral in the middle of a mesh classified in many ranges of vertices.
   Mesh quad = test_meshes::genus_surface(3, 3);
   CGAL::Euler::join_face(halfedge(Mesh::Edge_index(Mesh::size_type(num_edges(quad) / 2)), quad), quad);
   quad.collect_garbage();
-  auto quad_f = function_map(quad, test_meshes::height_values(quad, dx, dy, dz));
-  sequential_error = parallel_error = "";
-  try { CGAL::Reeb_graph_builder<Mesh>{quad}(quad_f, none); }
-  catch(const CGAL::Reeb_graph_error& e) { sequential_error = e.what(); }
-  try { CGAL::Reeb_graph_builder<Mesh, CGAL::Default, CGAL::Parallel_if_available_tag>{quad}(quad_f, none); }
-  catch(const CGAL::Reeb_graph_error& e) { parallel_error = e.what(); }
-  CHECK(sequential_error == "the mesh has faces that are not triangles");
-  CHECK(parallel_error == sequential_error);
+  check_same_error(quad, function_map(quad, test_meshes::height_values(quad, dx, dy, dz)),
+                   "the mesh has faces that are not triangles");
 }
 
 // Halfedge by halfedge, vertex and face by vertex and face: the same mesh, points included.
