@@ -298,14 +298,11 @@ TEST_CASE("parallel classification and tracing give the sequential result, bit f
   }
   // The parallel builder validates its input as the sequential one does.
   auto check_same_error = [](const Mesh& m, Mesh::Property_map<Mesh::Vertex_index, double> f, const std::string& expected) {
-    std::string sequential_error, parallel_error;
     Graph none;
-    try { CGAL::Reeb_graph_builder<Mesh>{m}(f, none); }
-    catch(const CGAL::Reeb_graph_error& e) { sequential_error = e.what(); }
-    try { CGAL::Reeb_graph_builder<Mesh, CGAL::Default, CGAL::Parallel_if_available_tag>{m}(f, none); }
-    catch(const CGAL::Reeb_graph_error& e) { parallel_error = e.what(); }
-    CHECK_EQUAL(sequential_error, expected);
-    CHECK_EQUAL(parallel_error, expected);
+    CHECK_EQUAL(test_harness::error_of([&] { CGAL::Reeb_graph_builder<Mesh>{m}(f, none); }), expected);
+    CHECK_EQUAL(test_harness::error_of([&] {
+      CGAL::Reeb_graph_builder<Mesh, CGAL::Default, CGAL::Parallel_if_available_tag>{m}(f, none);
+    }), expected);
   };
   Mesh bowtie;
   std::vector<Mesh::Vertex_index> v;

@@ -69,6 +69,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using test_harness::error_of;
 using test_files::tmp_dir;
 using test_files::write_file;
 using test_files::read_bytes;
@@ -196,17 +197,6 @@ bool valid_and_equal_to_reference(const Mesh& m, const std::vector<double>& valu
   test_harness::report_failure(__FILE__, __LINE__, what + ": differs from the reference: " +
                                                    reference::first_difference(expected, got));
   return false;
-}
-
-// Runs f and returns the message of the Reeb_graph_error it throws ("" if none; another
-// exception type is a failure).
-template <class F>
-std::string error_of(F&& f)
-{
-  try { f(); }
-  catch(const CGAL::Reeb_graph_error& e) { return std::string(e.what()).empty() ? "(empty message)" : e.what(); }
-  catch(const std::exception& e) { test_harness::report_failure(__FILE__, __LINE__, std::string("not a Reeb_graph_error: ") + e.what()); return "(wrong type)"; }
-  return "";
 }
 
 // Bitwise state of a Surface_mesh: sizes, garbage, points, every connectivity link, the names

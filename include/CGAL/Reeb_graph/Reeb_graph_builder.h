@@ -315,7 +315,8 @@ private:
   // The uncut mesh the steps read: the input or its private copy.
   const Cut_mesh& base() const { return input_mesh_ ? *input_mesh_ : own_copy_; }
 
-  // The classification's walk around every vertex is also the check that the mesh is manifold.
+  // The classification's walk around every vertex is also the check that the mesh is manifold
+  // and that its faces are triangles.
   template <class Order>
   void classify_checking_mesh(const Order& order)
   {

@@ -4,6 +4,8 @@
 #ifndef REEB_GRAPH_TEST_HARNESS_H
 #define REEB_GRAPH_TEST_HARNESS_H
 
+#include <CGAL/Reeb_graph/Reeb_graph_types.h>
+
 #include <chrono>
 #include <cstdlib>
 #include <exception>
@@ -25,6 +27,17 @@ inline void report_failure(const char* file, int line, const std::string& what)
 {
   ++failures_in_case();
   std::cerr << file << ":" << line << ": CHECK failed: " << what << std::endl;
+}
+
+// Runs f and returns the message of the Reeb_graph_error it throws ("" if none; another
+// exception type is a failure).
+template <class F>
+std::string error_of(F&& f)
+{
+  try { f(); }
+  catch(const CGAL::Reeb_graph_error& e) { return std::string(e.what()).empty() ? "(empty message)" : e.what(); }
+  catch(const std::exception& e) { report_failure(__FILE__, __LINE__, std::string("not a Reeb_graph_error: ") + e.what()); return "(wrong type)"; }
+  return "";
 }
 
 // Directory of the shared real meshes, or "" when absent (tests using it then skip).
