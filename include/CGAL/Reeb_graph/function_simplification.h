@@ -53,8 +53,9 @@ struct Sweep_order
 // reaches `threshold`; the oldest extremum of each connected component lives forever. The
 // root of each union-find tree is its oldest extremum, the first of its vertices in the sweep.
 // Returns the number of extrema left out.
-inline std::size_t persistent_extrema(const Vertex_adjacency& adj, const std::vector<double>& f, bool upward,
-                                      double threshold, std::vector<char>& keep)
+template <bool upward>
+std::size_t persistent_extrema(const Vertex_adjacency& adj, const std::vector<double>& f, double threshold,
+                               std::vector<char>& keep)
 {
   const std::uint32_t n = std::uint32_t(adj.size());
   std::vector<std::uint32_t> parent(n);
@@ -62,16 +63,25 @@ inline std::size_t persistent_extrema(const Vertex_adjacency& adj, const std::ve
     while(parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
   };
-  auto older = [upward](std::uint32_t a, std::uint32_t b) { return upward ? a < b : a > b; };
+  auto older = [](std::uint32_t a, std::uint32_t b) { return upward ? a < b : a > b; };
+  std::vector<std::uint32_t> swept;
   keep.assign(n, 0);
   std::size_t removed = 0;
   for(std::uint32_t step = 0; step < n; ++step) {
     const std::uint32_t v = upward ? step : n - 1 - step;
+    const std::uint32_t first = adj.offset[v], degree = adj.offset[v + 1] - first;
+    if(swept.size() < degree) swept.resize(degree);
+    // The swept neighbours first, without a branch: for noisy values, whether a neighbour was
+    // swept is a coin toss, which the branch predictor would miss half the time.
+    std::uint32_t m = 0;
+    for(std::uint32_t k = 0; k < degree; ++k) {
+      const std::uint32_t u = adj.neighbour[first + k];
+      swept[m] = u;
+      m += older(u, v);   // not swept yet (or v itself): overwritten
+    }
     std::uint32_t root = v;   // while v meets no swept neighbour, it is an extremum
-    for(std::size_t k = adj.offset[v]; k < adj.offset[v + 1]; ++k) {
-      const std::uint32_t u = adj.neighbour[k];
-      if(!older(u, v)) continue;   // not swept yet (or v itself)
-      const std::uint32_t a = find(u);
+    for(std::uint32_t k = 0; k < m; ++k) {
+      const std::uint32_t a = find(swept[k]);
       if(root == v) { root = a; continue; }
       if(a == root) continue;
       const std::uint32_t elder = older(a, root) ? a : root, younger = elder == a ? root : a;
@@ -93,10 +103,13 @@ inline std::size_t persistent_extrema(const Vertex_adjacency& adj, const std::ve
 // its order when they are reached; only those reached after the sweep has passed them (the
 // removed basins) wait in a priority queue, so that the visits are in the order of a full
 // priority flood at the cost of a scan. `position` is the inverse of `sweep`.
+// Returns whether the extrema of the new values are exactly the kept ones: a vertex none of
+// whose neighbours was visited before it is an extremum of this pass's kind (`keep`), one all of
+// whose neighbours were is an extremum of the other kind (`keep_other`).
 template <class Order>
-void flood(const Vertex_adjacency& adj, const std::vector<char>& keep, std::vector<double>& g, const Order& before,
-           const std::vector<std::uint32_t>& sweep, const std::vector<std::uint32_t>& position,
-           std::vector<std::uint32_t>& visited)
+bool flood(const Vertex_adjacency& adj, const std::vector<char>& keep, const std::vector<char>& keep_other,
+           std::vector<double>& g, const Order& before, const std::vector<std::uint32_t>& sweep,
+           const std::vector<std::uint32_t>& position, std::vector<std::uint32_t>& visited)
 {
   const std::size_t n = adj.size();
   // A reached vertex keeps its value until it is visited: the queue holds it with its value,
@@ -106,46 +119,37 @@ void flood(const Vertex_adjacency& adj, const std::vector<char>& keep, std::vect
     return before.upward ? before.less(b.value, b.id, a.value, a.id) : before.less(a.value, a.id, b.value, b.id);
   };
   std::priority_queue<Waiting, std::vector<Waiting>, decltype(later)> passed(later);
-  std::vector<char> reached(keep);
+  enum : char { unreached = 0, reached = 1, done = 2 };
+  std::vector<char> state(keep);   // the kept extrema are reached from the start
   const double towards = before.upward ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
   visited.clear();
+  bool only_kept = true;
   std::size_t i = 0;
   auto visit = [&](std::uint32_t v) {
     if(!visited.empty() && !before(visited.back(), v)) g[v] = std::nextafter(g[visited.back()], towards);
     visited.push_back(v);
+    state[v] = done;
+    std::size_t done_before = 0;
     for(std::size_t k = adj.offset[v]; k < adj.offset[v + 1]; ++k) {
       const std::uint32_t u = adj.neighbour[k];
-      if(!reached[u]) {
-        reached[u] = 1;
+      done_before += state[u] == done;
+      if(state[u] == unreached) {
+        state[u] = reached;
         if(position[u] < i) passed.push({g[u], before.id[u], u});
       }
     }
+    const bool first = done_before == 0, last = done_before == adj.offset[v + 1] - adj.offset[v];
+    only_kept = only_kept && first == bool(keep[v]) && last == bool(keep_other[v]);
   };
   while(true) {
     if(!passed.empty()) { const std::uint32_t v = passed.top().vertex; passed.pop(); visit(v); continue; }
-    while(i < n && !reached[sweep[i]]) ++i;
+    while(i < n && state[sweep[i]] == unreached) ++i;
     if(i == n) break;
     visit(sweep[i]);
     ++i;
   }
   CGAL_assertion(visited.size() == n);
-}
-
-// Whether the extrema of the values whose order is `position` are exactly the kept ones: those
-// first in their neighbourhood are `keep_first`, those last are `keep_last`.
-inline bool only_kept_extrema(const Vertex_adjacency& adj, const std::vector<std::uint32_t>& position,
-                              const std::vector<char>& keep_first, const std::vector<char>& keep_last)
-{
-  for(std::size_t v = 0; v < adj.size(); ++v) {
-    bool first = true, last = true;
-    for(std::size_t k = adj.offset[v]; k < adj.offset[v + 1]; ++k) {
-      const std::uint32_t p = position[adj.neighbour[k]];
-      first = first && p >= position[v];   // p == position[v]: v itself
-      last = last && p <= position[v];
-    }
-    if(first != bool(keep_first[v]) || last != bool(keep_last[v])) return false;
-  }
-  return true;
+  return only_kept;
 }
 
 } // namespace Reeb_graph_functions_internal
@@ -255,29 +259,29 @@ simplify_scalar_function(const TriangleMesh& tm, VertexScalarMap f, VertexValueM
   const RF::Sweep_order<decltype(less)> up{h, id, less, true}, down{h, id, less, false};
   Scalar_function_simplification result;
   std::vector<char> keep_min, keep_max;
-  result.minima_removed = RF::persistent_extrema(adj, h, true, persistence_threshold, keep_min);
-  result.maxima_removed = RF::persistent_extrema(adj, h, false, persistence_threshold, keep_max);
+  result.minima_removed = RF::persistent_extrema<true>(adj, h, persistence_threshold, keep_min);
+  result.maxima_removed = RF::persistent_extrema<false>(adj, h, persistence_threshold, keep_max);
   // Each pass leaves only the kept extrema of its kind but may create extrema of the other
-  // kind (a flooded basin's last vertex can become a peak): the kinds alternate until both are
-  // right, the kind of the next pass checked first. The visits of a pass are in the order of
-  // the new values: reversed, they are the sweep of the next pass, and both kinds are checked
-  // on their positions.
+  // kind (a flooded basin's last vertex can become a peak): the kinds alternate until a pass
+  // finds both right. The visits of a pass are in the order of the new values: reversed, they
+  // are the sweep of the next pass.
   const std::size_t max_passes = 100;
   if(result.minima_removed + result.maxima_removed > 0) {
     std::vector<std::uint32_t> sweep(n), visited;
     std::iota(sweep.begin(), sweep.end(), std::uint32_t(0));
     std::vector<std::uint32_t> position(n);
     std::iota(position.begin(), position.end(), std::uint32_t(0));
-    bool upward = true;
-    do {
+    bool upward = true, only_kept = false;
+    while(!only_kept) {
       if(result.passes == max_passes) RF::fail(fn, "the flooding did not converge");
-      RF::flood(adj, upward ? keep_min : keep_max, h, upward ? up : down, sweep, position, visited);
+      only_kept = RF::flood(adj, upward ? keep_min : keep_max, upward ? keep_max : keep_min, h, upward ? up : down,
+                            sweep, position, visited);
       std::reverse(visited.begin(), visited.end());
       sweep.swap(visited);
       for(std::size_t i = 0; i < n; ++i) position[sweep[i]] = std::uint32_t(i);
       upward = !upward;
       ++result.passes;
-    } while(!RF::only_kept_extrema(adj, position, upward ? keep_min : keep_max, upward ? keep_max : keep_min));
+    }
   }
   for(std::size_t r = 0; r < n; ++r) put(simplified, by_index[id[r]], h[r]);
   return result;
