@@ -107,7 +107,9 @@ Canonical canonical(const Graph& rg)
 // ------------------------------------------------------------------------------------------
 // Invariants
 
-void check_graph(const Graph& rg, const std::string& what)
+// `default_order`: the arcs go up in the default vertex order (ties by increasing index);
+// otherwise only by value.
+void check_graph(const Graph& rg, const std::string& what, bool default_order = true)
 {
   const int before = test_harness::failures_in_case();
   std::vector<bool> patch_seen(num_edges(rg), false);
@@ -123,7 +125,8 @@ void check_graph(const Graph& rg, const std::string& what)
   }
   for(auto e : CGAL::make_range(edges(rg))) {
     const auto s = source(e, rg), t = target(e, rg);
-    CHECK(rg[s].value < rg[t].value || (rg[s].value == rg[t].value && rg[s].vertex_index < rg[t].vertex_index));
+    CHECK(rg[s].value < rg[t].value ||
+          (rg[s].value == rg[t].value && (!default_order || rg[s].vertex_index < rg[t].vertex_index)));
     CHECK(rg[e].patch < num_edges(rg));
     if(rg[e].patch < num_edges(rg)) { CHECK(!patch_seen[rg[e].patch]); patch_seen[rg[e].patch] = true; }
     CHECK(rg[e].embedding.size() >= 2);
@@ -619,6 +622,62 @@ TEST_CASE("pre-pruning: threshold 0 and ties change nothing, the same map in and
   Mesh empty;
   auto e = empty.add_property_map<vertex_descriptor, double>("v:e", 0.).first;
   CHECK(refused([&] { CGAL::simplify_scalar_function(empty, e, e, 1.0); }, "the mesh is empty"));
+}
+
+// Traits of another vertex order: by value, ties broken by decreasing index (`by_value`), or
+// by decreasing value (not by value first).
+template <bool by_value>
+struct Other_order_traits : CGAL::Reeb_graph_traits<test_meshes::Kernel>
+{
+  struct Less_in_vertex_order
+  {
+    bool operator()(double fa, std::size_t ia, double fb, std::size_t ib) const
+    {
+      if(!by_value) std::swap(fa, fb);
+      return fa < fb || (fa == fb && ia > ib);
+    }
+  };
+  Less_in_vertex_order less_in_vertex_order_object() const { return {}; }
+};
+
+TEST_CASE("pre-pruning: other traits break ties their way; an order that is not by value is refused")
+{
+  Case c = cases()[3];
+  const std::vector<double> f = noisy(c.mesh, c.smooth, c.noise, 6);
+  std::vector<double> q(f.size());   // many ties, so that the order of the indices matters
+  for(std::size_t i = 0; i < f.size(); ++i) q[i] = std::round(f[i] * 20) / 20;
+  auto in = c.mesh.add_property_map<vertex_descriptor, double>("v:test_in", 0.).first;
+  auto out = c.mesh.add_property_map<vertex_descriptor, double>("v:test_out", 0.).first;
+  for(vertex_descriptor v : vertices(c.mesh)) in[v] = q[std::size_t(v)];
+  const Other_order_traits<true> ties_reversed;
+  auto graph_of = [&](auto map) {
+    Graph rg;
+    CGAL::compute_reeb_graph(c.mesh, map, rg, CGAL::parameters::geom_traits(ties_reversed));
+    return rg;
+  };
+  const Graph noisy_graph = graph_of(in);
+  const double eps = c.epsilon * range_of(q);
+  const CGAL::Scalar_function_simplification what =
+      CGAL::simplify_scalar_function(c.mesh, in, out, eps, CGAL::parameters::geom_traits(ties_reversed));
+  CHECK(what.minima_removed > 0);
+  CHECK(what.maxima_removed > 0);
+  const Graph rg = graph_of(out);
+  check_graph(rg, "quantized, pre-pruned with ties reversed", false);
+  CHECK_EQUAL(what.minima_removed + counts(rg).minima, counts(noisy_graph).minima);
+  CHECK_EQUAL(what.maxima_removed + counts(rg).maxima, counts(noisy_graph).maxima);
+  CHECK(CGAL::number_of_loops(rg) == 2);
+  // The extrema of the result, in the order of these traits, are those left: nothing more to remove.
+  CHECK_EQUAL(CGAL::simplify_scalar_function(c.mesh, out, out, eps, CGAL::parameters::geom_traits(ties_reversed))
+                  .minima_removed, 0u);
+  bool refused = false;
+  try {
+    CGAL::simplify_scalar_function(c.mesh, in, out, eps, CGAL::parameters::geom_traits(Other_order_traits<false>()));
+  } catch(const CGAL::Reeb_graph_error& e) {
+    refused = std::string(e.what()).find("does not order the vertices by value") != std::string::npos;
+  }
+  CHECK(refused);
+  c.mesh.remove_property_map(in);
+  c.mesh.remove_property_map(out);
 }
 
 TEST_CASE("persistence: epsilon = 0 (or below every persistence) changes nothing")

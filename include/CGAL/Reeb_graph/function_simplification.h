@@ -48,6 +48,39 @@ struct Sweep_order
   { return upward ? less(f[a], id[a], f[b], id[b]) : less(f[b], id[b], f[a], id[a]); }
 };
 
+// A vertex's value with its index, sorted as a pair: the comparisons then read no other array.
+struct Keyed_value { double value; std::uint32_t index; };
+
+// Sorts `keyed` in the order `less`, which must order by value first (the flooding relies on
+// it too). The pairs are put into about n/4 buckets by value, each bucket is sorted with `less`,
+// and one more pass checks the result with it: false when `less` disagrees with the values.
+// On noisy values this is twice as fast as a sort of all pairs.
+template <class Less>
+bool sort_in_vertex_order(std::vector<Keyed_value>& keyed, const Less& less)
+{
+  auto before = [&less](const Keyed_value& a, const Keyed_value& b) { return less(a.value, a.index, b.value, b.index); };
+  const std::size_t n = keyed.size();
+  CGAL_precondition(n > 0);
+  const auto range = std::minmax_element(keyed.begin(), keyed.end(),
+                                         [](const Keyed_value& a, const Keyed_value& b) { return a.value < b.value; });
+  const double low = range.first->value, buckets = double(n / 4 + 1);
+  const double scale = buckets / (range.second->value - low);
+  if(!(scale > 0 && scale < std::numeric_limits<double>::infinity())) {   // all equal, or the range overflows
+    std::sort(keyed.begin(), keyed.end(), before);
+    return true;
+  }
+  auto bucket = [&](double v) { return (std::min)(std::size_t((v - low) * scale), std::size_t(buckets) - 1); };
+  std::vector<std::uint32_t> start(std::size_t(buckets) + 1, 0);
+  for(const Keyed_value& x : keyed) ++start[bucket(x.value) + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<Keyed_value> sorted(n);
+  std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+  for(const Keyed_value& x : keyed) sorted[next[bucket(x.value)]++] = x;
+  keyed.swap(sorted);
+  for(std::size_t b = 0; b + 1 < start.size(); ++b) std::sort(keyed.begin() + start[b], keyed.begin() + start[b + 1], before);
+  return std::is_sorted(keyed.begin(), keyed.end(), before);
+}
+
 // The extrema (of rank-numbered vertices, swept upward for minima, downward for maxima) whose
 // persistence (elder rule: of two merging components, the one of the younger extremum dies)
 // reaches `threshold`; the oldest extremum of each connected component lives forever. The
@@ -174,7 +207,8 @@ removed extrema disappear with them; the saddles of loops are paired with no ext
 though a loop can still be lost where the flooding leaves a multiple saddle (the benchmark shows
 one such case: 7 of the 8 handles of a genus-8 mesh).
 The order of the vertices is that of the Reeb graph (`Traits::Less_in_vertex_order`), so ties
-in `f` are broken by vertex index here too.
+in `f` are broken by vertex index here too; with other traits, that order must be by value
+first (it may break ties in any way).
 
 `compute_reeb_graph()` on `simplified` costs what the remaining saddles cost, which makes
 noisy functions cheap; simplifying the graph afterwards (`simplify_reeb_graph()`) gives a
@@ -208,8 +242,8 @@ graph of the same shape but pays for contouring every saddle first.
 \cgalNamedParamsEnd
 
 \returns the number of minima and maxima removed and of flooding passes
-\throws Reeb_graph_error if the mesh is empty, `f` is not finite at a vertex, or the threshold
-        is negative or not finite
+\throws Reeb_graph_error if the mesh is empty, `f` is not finite at a vertex, the threshold
+        is negative or not finite, or the vertex order of the traits does not order by value
 */
 template <class TriangleMesh, class VertexScalarMap, class VertexValueMap,
           class NamedParameters = parameters::Default_named_parameters>
@@ -237,13 +271,10 @@ simplify_scalar_function(const TriangleMesh& tm, VertexScalarMap f, VertexValueM
   }
   const Traits traits = parameters::choose_parameter<Traits>(parameters::get_parameter(np, internal_np::geom_traits));
   const auto less = traits.less_in_vertex_order_object();
-  // Sorted as (value, index) pairs: the comparisons then read no other array.
-  struct Keyed { double value; std::uint32_t index; };
-  std::vector<Keyed> keyed(n);
+  std::vector<RF::Keyed_value> keyed(n);
   for(std::size_t i = 0; i < n; ++i) keyed[i] = {g[i], std::uint32_t(i)};
   g = {};
-  std::sort(keyed.begin(), keyed.end(),
-            [&](const Keyed& a, const Keyed& b) { return less(a.value, a.index, b.value, b.index); });
+  if(!RF::sort_in_vertex_order(keyed, less)) RF::fail(fn, "the vertex order of the traits does not order the vertices by value");
   std::vector<std::uint32_t> id(n);   // by rank
   std::vector<std::uint32_t> rank(n);
   std::vector<double> h(n);          // the values by rank
