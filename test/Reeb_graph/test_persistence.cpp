@@ -669,13 +669,10 @@ TEST_CASE("pre-pruning: other traits break ties their way; an order that is not 
   // The extrema of the result, in the order of these traits, are those left: nothing more to remove.
   CHECK_EQUAL(CGAL::simplify_scalar_function(c.mesh, out, out, eps, CGAL::parameters::geom_traits(ties_reversed))
                   .minima_removed, 0u);
-  bool refused = false;
-  try {
+  const std::string error = test_harness::error_of([&] {
     CGAL::simplify_scalar_function(c.mesh, in, out, eps, CGAL::parameters::geom_traits(Other_order_traits<false>()));
-  } catch(const CGAL::Reeb_graph_error& e) {
-    refused = std::string(e.what()).find("does not order the vertices by value") != std::string::npos;
-  }
-  CHECK(refused);
+  });
+  CHECK(error.find("does not order the vertices by value") != std::string::npos);
   c.mesh.remove_property_map(in);
   c.mesh.remove_property_map(out);
 }
