@@ -605,6 +605,15 @@ TEST_CASE("pre-pruning: threshold 0 and ties change nothing, the same map in and
   CHECK(CGAL::number_of_loops(rg) == 2);
   CHECK(simplified(c.mesh, qs, c.epsilon * range_of(q), what) == qs);   // nothing left to remove
   CHECK_EQUAL(what.minima_removed + what.maxima_removed, 0u);
+  // A constant function: the order is that of the indices, whose many extrema all have
+  // persistence 0; one minimum and one maximum are left.
+  const std::vector<double> constant = simplified(c.mesh, std::vector<double>(q.size(), 0.5), 1.0, what);
+  CHECK(what.minima_removed > 0);
+  Graph flat;
+  compute(c.mesh, constant, flat, nullptr);
+  check_graph(flat, "constant, pre-pruned");
+  CHECK_EQUAL(counts(flat).minima, 1u);
+  CHECK_EQUAL(counts(flat).maxima, 1u);
   // In place: the input map is the output map.
   auto h = c.mesh.add_property_map<vertex_descriptor, double>("v:test_h", 0.).first;
   for(vertex_descriptor v : vertices(c.mesh)) h[v] = q[std::size_t(v)];
