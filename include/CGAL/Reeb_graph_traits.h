@@ -8,6 +8,7 @@
 
 #include <CGAL/number_utils.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <iterator>
 
@@ -60,12 +61,25 @@ public:
     {
       typename Kernel::Construct_barycenter_3 barycenter;
       if(fp == fq)
-        return barycenter(p, FT(1), q, FT(1));
+        return within_box(barycenter(p, FT(1), q, FT(1)), p, q);
       FT t = (level - fp) / (fq - fp);   // weight of q
       if(!(t == t)) t = (level / 2 - fp / 2) / (fq / 2 - fp / 2);   // the differences overflowed
       if(!(t >= FT(0))) t = FT(0);                                   // also catches a NaN left
       if(t > FT(1)) t = FT(1);
-      return barycenter(p, FT(1) - t, q, t);
+      return within_box(barycenter(p, FT(1) - t, q, t), p, q);
+    }
+
+  private:
+    // `r` with its coordinates clamped to the bounding box of `p` and `q`: near the largest
+    // double, the weighted sum of two coordinates can round past it to infinity.
+    static Point_3 within_box(const Point_3& r, const Point_3& p, const Point_3& q)
+    {
+      auto clamp = [](const FT& x, const FT& a, const FT& b) {
+        const FT& low = (std::min)(a, b);
+        const FT& high = (std::max)(a, b);
+        return x < low ? low : (high < x ? high : x);
+      };
+      return Point_3(clamp(r.x(), p.x(), q.x()), clamp(r.y(), p.y(), q.y()), clamp(r.z(), p.z(), q.z()));
     }
   };
 
@@ -76,12 +90,17 @@ public:
     template <class PointRange>
     Point_3 operator()(const PointRange& points) const
     {
-      // A running mean: a sum of coordinates near the largest double would overflow.
+      // A running mean: a sum of coordinates near the largest double would overflow. So can
+      // the difference of two of opposite signs; that step is then taken in two halves.
       FT x(0), y(0), z(0);
       std::size_t n = 0;
+      auto step = [](FT& mean, const FT& c, const FT& k) {
+        const FT d = (c - mean) / k;
+        mean += CGAL::is_finite(d) ? d : c / k - mean / k;
+      };
       for(const Point_3& p : points) {
         const FT k(static_cast<double>(++n));
-        x += (p.x() - x) / k; y += (p.y() - y) / k; z += (p.z() - z) / k;
+        step(x, p.x(), k); step(y, p.y(), k); step(z, p.z(), k);
       }
       return Point_3(x, y, z);
     }
