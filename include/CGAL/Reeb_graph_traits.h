@@ -91,7 +91,7 @@ public:
     Point_3 operator()(const PointRange& points) const
     {
       // A running mean: a sum of coordinates near the largest double would overflow. So can
-      // the difference of two of opposite signs; that step is then taken in two halves.
+      // the difference of two of opposite signs: that step is then c / k - mean / k.
       FT x(0), y(0), z(0);
       std::size_t n = 0;
       auto step = [](FT& mean, const FT& c, const FT& k) {
