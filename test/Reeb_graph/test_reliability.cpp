@@ -714,16 +714,15 @@ TEST_CASE("library: huge coordinates give finite points")
   // of it and finite points NaN).
   const double M = (std::numeric_limits<double>::max)();
   const CGAL::Reeb_graph_traits<test_meshes::Kernel> traits;
-  auto finite = [](const Point& p) { return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()); };
   const auto at_level = traits.construct_point_at_level_object();
   CHECK(at_level(Point(M, 0, 0), 0, Point(M, 1, 0), 0, 0) == Point(M, 0.5, 0));   // flat edge
   for(double level : {0.1, 0.5, 0.9}) {
     const Point p = at_level(Point(M, 0, -M), 0, Point(M, 1, M), 1, level);
-    CHECK(finite(p) && p.x() == M);
+    CHECK(fuzz_reeb_graph::finite(p) && p.x() == M);
   }
   const auto barycenter = traits.construct_barycenter_object();
   const std::vector<Point> far_apart = {Point(M, -M, 0), Point(-M, M, 0), Point(M, -M, 0), Point(-M, M, 1)};
-  CHECK(finite(barycenter(far_apart)));
+  CHECK(fuzz_reeb_graph::finite(barycenter(far_apart)));
 }
 
 // =============================================================================================

@@ -63,14 +63,15 @@ bool sort_in_vertex_order(std::vector<Keyed_value>& keyed, const Less& less)
   CGAL_precondition(n > 0);
   const auto range = std::minmax_element(keyed.begin(), keyed.end(),
                                          [](const Keyed_value& a, const Keyed_value& b) { return a.value < b.value; });
-  const double low = range.first->value, buckets = double(n / 4 + 1);
-  const double scale = buckets / (range.second->value - low);
+  const double low = range.first->value;
+  const std::size_t buckets = n / 4 + 1;
+  const double scale = double(buckets) / (range.second->value - low);
   if(!(scale > 0 && scale < std::numeric_limits<double>::infinity())) {   // all equal, or the range overflows
     std::sort(keyed.begin(), keyed.end(), before);
     return true;
   }
-  auto bucket = [&](double v) { return (std::min)(std::size_t((v - low) * scale), std::size_t(buckets) - 1); };
-  std::vector<std::uint32_t> start(std::size_t(buckets) + 1, 0);
+  auto bucket = [&](double v) { return (std::min)(std::size_t((v - low) * scale), buckets - 1); };
+  std::vector<std::uint32_t> start(buckets + 1, 0);
   for(const Keyed_value& x : keyed) ++start[bucket(x.value) + 1];
   std::partial_sum(start.begin(), start.end(), start.begin());
   std::vector<Keyed_value> sorted(n);
