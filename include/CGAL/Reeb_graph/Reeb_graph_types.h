@@ -39,6 +39,21 @@ inline const char* to_string(Critical_point_type t)
 }
 
 /// \ingroup PkgReebGraphRef
+/// Which saddles the graph is computed from (named parameter `contouring`).
+enum class Reeb_graph_contouring
+{
+  /// the cheaper of the two below, chosen from the number of saddles after the classification
+  automatic,
+  /// the paper's path: trace the level set through every saddle, cut the mesh along all these
+  /// critical loops and make each patch one arc (the arc embeddings go through the loops)
+  all_saddles,
+  /// trace only the saddles that the join and split sweeps leave open (two per loop of the
+  /// graph on a closed surface), cut along them, and take the rest from the contour trees of the
+  /// pieces: the same graph and vertex arcs at a cost that does not grow with the contours
+  loop_saddles
+};
+
+/// \ingroup PkgReebGraphRef
 /// Thrown by the functions of this package on invalid input; the message names the problem.
 class Reeb_graph_error : public std::runtime_error
 {

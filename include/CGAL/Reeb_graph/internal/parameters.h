@@ -11,12 +11,14 @@
 #ifndef CGAL_REEB_GRAPH_INTERNAL_PARAMETERS_H
 #define CGAL_REEB_GRAPH_INTERNAL_PARAMETERS_H
 
+#include <CGAL/Reeb_graph/Reeb_graph_types.h>
 #include <CGAL/Named_function_parameters.h>
 
 namespace CGAL {
 namespace Reeb_graph_np {
 enum vertex_arc_map_t { vertex_arc_map };
 enum segmentation_t { segmentation };
+enum contouring_t { contouring };
 } // namespace Reeb_graph_np
 
 namespace parameters {
@@ -36,6 +38,12 @@ template <class Segmentation>
 Named_function_parameters<Segmentation*, Reeb_graph_np::segmentation_t>
 segmentation(Segmentation* s)
 { return Named_function_parameters<Segmentation*, Reeb_graph_np::segmentation_t>(s); }
+
+/// \ingroup PkgReebGraphRef
+/// Option: which saddles are traced (`CGAL::Reeb_graph_contouring`; default `automatic`).
+inline Named_function_parameters<Reeb_graph_contouring, Reeb_graph_np::contouring_t>
+contouring(Reeb_graph_contouring c)
+{ return Named_function_parameters<Reeb_graph_contouring, Reeb_graph_np::contouring_t>(c); }
 
 } // namespace parameters
 } // namespace CGAL
