@@ -43,6 +43,11 @@ its upper critical vertex. Ties in `f` are broken by vertex index (simulation of
     `Reeb_graph_segmentation` that receives the cut mesh, its patches and the critical loops;
     this package's parameter, put it first in a chain}
     \cgalParamDefault{none} \cgalParamNEnd
+  \cgalParamNBegin{contouring} \cgalParamDescription{a `Reeb_graph_contouring`: which saddles
+    are traced. `automatic` takes the cheaper path (with a `segmentation`, which traces every
+    saddle anyway, the all-saddle one); both give the same nodes, arcs and `vertex_arc_map`,
+    only the arc embeddings differ; this package's parameter, put it first in a chain}
+    \cgalParamDefault{`Reeb_graph_contouring::automatic`} \cgalParamNEnd
 \cgalNamedParamsEnd
 
 \throws Reeb_graph_error on invalid input: faces that are not triangles, non-manifold
@@ -63,6 +68,13 @@ void compute_reeb_graph(const TriangleMesh& tm, VertexScalarMap f, ReebGraph& rg
   typedef typename internal_np::Lookup_named_param_def<internal_np::geom_traits_t, NamedParameters, Fallback>::type Traits;
 
   Reeb_graph_builder<TriangleMesh, Traits, ConcurrencyTag> builder(tm, np);
+  constexpr bool wants_segmentation =
+      !parameters::is_default_parameter<NamedParameters, Reeb_graph_np::segmentation_t>::value;
+  const Reeb_graph_contouring contouring = parameters::choose_parameter(
+      parameters::get_parameter(np, Reeb_graph_np::contouring), Reeb_graph_contouring::automatic);
+  // The segmentation traces every saddle anyway: the graph then comes from the same contours.
+  builder.set_contouring(wants_segmentation && contouring == Reeb_graph_contouring::automatic
+                         ? Reeb_graph_contouring::all_saddles : contouring);
   builder(f, rg);
 
   auto arc_map = parameters::get_parameter(np, Reeb_graph_np::vertex_arc_map);
@@ -73,7 +85,7 @@ void compute_reeb_graph(const TriangleMesh& tm, VertexScalarMap f, ReebGraph& rg
     (void)arc_map;
   }
   auto segmentation = parameters::get_parameter(np, Reeb_graph_np::segmentation);
-  if constexpr(!parameters::is_default_parameter<NamedParameters, Reeb_graph_np::segmentation_t>::value)
+  if constexpr(wants_segmentation)
     segmentation->assign(builder, num_edges(rg));
   else
     (void)segmentation;

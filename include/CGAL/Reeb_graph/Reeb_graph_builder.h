@@ -14,6 +14,13 @@
 #include <CGAL/Reeb_graph/internal/cut_along_contours.h>
 #include <CGAL/Reeb_graph/internal/label_patches.h>
 #include <CGAL/Reeb_graph/internal/assemble_reeb_graph.h>
+#include <CGAL/Reeb_graph/internal/sort_in_vertex_order.h>
+#include <CGAL/Reeb_graph/internal/vertex_adjacency.h>
+#include <CGAL/Reeb_graph/internal/join_split_sweeps.h>
+#include <CGAL/Reeb_graph/internal/loop_saddles.h>
+#include <CGAL/Reeb_graph/internal/contour_tree.h>
+#include <CGAL/Reeb_graph/internal/glue_pieces.h>
+#include <CGAL/Reeb_graph/internal/contouring_cost.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -46,9 +53,12 @@ struct Reeb_graph_step_times
   /// seconds of one step of the data flow (see the user manual): order the vertices, classify
   /// them, trace the critical contours, cut the mesh along them, label the patches, assemble the graph
   double order = 0, classify = 0, trace = 0, cut = 0, patches = 0, assemble = 0;
+  /// seconds of the steps of the loop-saddle path only: sort the vertices, sweep them (join and
+  /// split trees, twice when loop saddles are cut), merge the trees into contour trees
+  double sort = 0, sweeps = 0, contour_tree = 0;
   /// @}
   /// the sum of the steps
-  double total() const { return order + classify + trace + cut + patches + assemble; }
+  double total() const { return order + classify + trace + cut + patches + assemble + sort + sweeps + contour_tree; }
 };
 
 /*!
@@ -121,12 +131,8 @@ public:
     typedef Reeb_graph_internal::Vertex_order<Value, Traits> Order;
     const auto order_ptr = std::make_shared<Order>();
     Order& order = *order_ptr;
-    auto t = std::chrono::steady_clock::now();
-    auto lap = [&t](double& slot) {
-      const auto now = std::chrono::steady_clock::now();
-      slot = std::chrono::duration<double>(now - t).count();
-      t = now;
-    };
+    times_ = Reeb_graph_step_times();
+    Stopwatch lap;
     try { order.assign(input_vertex_, f); }
     catch(const Reeb_graph_error&) {
       // The mesh's errors come first: any order of the vertices drives its check.
@@ -135,31 +141,32 @@ public:
     }
     lap(times_.order);
     classify_checking_mesh(order);
+    collect_critical_vertices();
     lap(times_.classify);
-    // Only the saddles are sorted (O(s log s)), for the hierarchy; the graph needs no order.
-    saddles_by_value_.clear();
-    critical_.clear();
-    for(std::size_t v = 0; v < classes_.size(); ++v) {
-      if(classes_[v].isolated || classes_[v].type == Critical_point_type::regular) continue;
-      critical_.push_back(v);
-      if(classes_[v].type == Critical_point_type::saddle) saddles_by_value_.push_back(v);
+    make_whole_cut_ = nullptr;
+    complete_all_saddles_ = nullptr;
+    used_ = contouring_;
+    if(used_ == Reeb_graph_contouring::automatic)
+      used_ = Reeb_graph_internal::loop_saddles_are_cheaper(base(), order, saddles_by_value_)
+              ? Reeb_graph_contouring::loop_saddles : Reeb_graph_contouring::all_saddles;
+    if(used_ == Reeb_graph_contouring::all_saddles) {
+      all_saddle_graph(order_ptr, rg, lap);
+      return;
     }
-    std::sort(saddles_by_value_.begin(), saddles_by_value_.end(),
-              [&order](std::size_t a, std::size_t b) { return order.less(a, b); });
-    trace_contours(order);
-    lap(times_.trace);
-    Reeb_graph_internal::Contour_cutter<Traits, Order>(base(), order, traits_).cut_part(contours_, critical_, part_);
-    lap(times_.cut);
-    const std::size_t patches = Reeb_graph_internal::label_patches(base(), part_, outside_);
-    lap(times_.patches);
-    assembly_ = Reeb_graph_internal::Reeb_graph_assembler<Traits, Order, input_vertex_descriptor>(
-        part_, patches, order, classes_, contours_, input_vertex_, traits_)(rg);
-    lap(times_.assemble);
-    make_whole_cut_ = [order_ptr](const Reeb_graph_builder& b) {
-      Reeb_graph_internal::Contour_cutter<Traits, Order>(b.base(), *order_ptr, b.traits_).cut_whole_mesh(b.contours_, b.whole_);
-      Reeb_graph_internal::copy_patch_labels(b.part_, b.outside_, b.whole_);
-    };
+    loop_saddle_graph(order, rg, lap);
+    complete_all_saddles_ = [order_ptr](Reeb_graph_builder& b) { b.complete_all_saddles(order_ptr); };
   }
+
+  /// Sets which saddles the next computations trace (`Reeb_graph_contouring::automatic` by
+  /// default: the cheaper path, from the number of saddles and a sample of their contours).
+  void set_contouring(Reeb_graph_contouring c) { contouring_ = c; }
+  /// The path the last computation took: `all_saddles` or `loop_saddles`.
+  Reeb_graph_contouring contouring_used() const { return used_; }
+  /// The number of saddles of the last computation (classified from their links).
+  std::size_t number_of_saddles() const { return saddles_by_value_.size(); }
+  /// The number of saddles whose contours the last computation traced: all of them on the
+  /// all-saddle path, the loop saddles on the other.
+  std::size_t number_of_traced_saddles() const { return traced_saddles_; }
 
   /// Makes the next computations trace the saddles in a pseudo-random order drawn from
   /// `seed` (0: by function value, the default). The result does not depend on that order;
@@ -183,28 +190,20 @@ public:
   const Cut_mesh& cut_mesh() const { return whole_cut().mesh; }
   /// The arc (its `patch` id) of every face of `cut_mesh()`.
   std::size_t arc_of_face(typename Cut_mesh::Face_index f) const
-  { return assembly_.arc_of_patch[patch_map(whole_cut())[f]]; }
+  { return assembly().arc_of_patch[patch_map(whole_cut())[f]]; }
   /// The arc (its `patch` id) an input vertex lies in, or `no_reeb_arc` for nodes and
   /// vertices on no face.
   std::size_t arc_of_vertex(std::size_t i) const
   {
-    if(assembly_.node_of_vertex[i] != Reeb_graph_internal::none || classes_[i].isolated) return no_reeb_arc;
-    // A face around the vertex: one of the input outside the cut part, or a piece of the part.
-    if(!part_.part_vertices.contains(i)) {
-      const auto h = halfedge(vertex_descriptor(typename Cut_mesh::size_type(i)), base());
-      const auto h_face = is_border(h, base()) ? opposite(next(h, base()), base()) : h;
-      return assembly_.arc_of_patch[outside_.patch_of_input_face(face(h_face, base()))];
-    }
-    const Cut_mesh& m = part_.mesh;
-    const auto h = halfedge(part_.vertex_of_input(i), m);
-    const auto h_face = is_border(h, m) ? opposite(next(h, m), m) : h;
-    return assembly_.arc_of_patch[patch_map(part_)[face(h_face, m)]];
+    if(used_ == Reeb_graph_contouring::loop_saddles)
+      return loop_arc_of_vertex_[i] == Reeb_graph_internal::no_node ? no_reeb_arc : loop_arc_of_vertex_[i];
+    return all_saddle_arc_of_vertex(i);
   }
   /// \cond SKIP_IN_MANUAL
   // Intermediate results, for the segmentation and the hierarchy.
-  const Reeb_graph_internal::Assembly& assembly() const { return assembly_; }
+  const Reeb_graph_internal::Assembly& assembly() const { complete_all_saddles(); return assembly_; }
   const Reeb_graph_internal::Cut_mesh<Point_3>& cut() const { return whole_cut(); }
-  std::size_t number_of_cut_patches() const { return assembly_.patch_ends.size(); }
+  std::size_t number_of_cut_patches() const { return assembly().patch_ends.size(); }
   std::size_t cut_patch_of_face(typename Cut_mesh::Face_index f) const { return patch_map(whole_cut())[f]; }
   /// \endcond
 
@@ -357,9 +356,8 @@ private:
   // Saddles are traced independently, each into its own list; the lists are concatenated in
   // the processing order, so parallel tracing gives the sequential result.
   template <class Order>
-  void trace_contours(const Order& order)
+  void trace_contours(const Order& order, const std::vector<std::size_t>& saddles)
   {
-    const std::vector<std::size_t> saddles = saddles_in_processing_order();
     std::vector<std::vector<Reeb_graph_internal::Critical_contour<Cut_mesh> > > traced(saddles.size());
     Reeb_graph_internal::for_each_index<ConcurrencyTag>(saddles.size(), [&](std::size_t i) {
       Reeb_graph_internal::trace_saddle_contours(vertex_descriptor(typename Cut_mesh::size_type(saddles[i])),
@@ -367,6 +365,7 @@ private:
     });
     contours_.clear();
     for(auto& t : traced) std::move(t.begin(), t.end(), std::back_inserter(contours_));
+    traced_saddles_ = saddles.size();
   }
 
   std::vector<std::size_t> saddles_in_processing_order() const
@@ -376,12 +375,227 @@ private:
     return saddles;
   }
 
+  // The critical vertices, and the saddles (sorted later, by the path that is taken).
+  void collect_critical_vertices()
+  {
+    saddles_by_value_.clear();
+    critical_.clear();
+    for(std::size_t v = 0; v < classes_.size(); ++v) {
+      if(classes_[v].isolated || classes_[v].type == Critical_point_type::regular) continue;
+      critical_.push_back(v);
+      if(classes_[v].type == Critical_point_type::saddle) saddles_by_value_.push_back(v);
+    }
+  }
+
+  struct Stopwatch
+  {
+    std::chrono::steady_clock::time_point t = std::chrono::steady_clock::now();
+    void operator()(double& slot)
+    {
+      const auto now = std::chrono::steady_clock::now();
+      slot += std::chrono::duration<double>(now - t).count();
+      t = now;
+    }
+  };
+
+  // The paper's path: every saddle is traced, the part of the mesh around the contours and the
+  // critical points is cut along them, and each patch becomes an arc.
+  template <class Order, class ReebGraph>
+  void all_saddle_graph(const std::shared_ptr<Order>& order_ptr, ReebGraph& rg, Stopwatch& lap)
+  {
+    const Order& order = *order_ptr;
+    // Only the saddles are sorted (O(s log s)), for the hierarchy; the graph needs no order.
+    std::sort(saddles_by_value_.begin(), saddles_by_value_.end(),
+              [&order](std::size_t a, std::size_t b) { return order.less(a, b); });
+    trace_contours(order, saddles_in_processing_order());
+    Reeb_graph_internal::check_cut_fits_in_memory(critical_contour_length(), contours_.size(), memory_limit_);
+    lap(times_.trace);
+    Reeb_graph_internal::Contour_cutter<Traits, Order>(base(), order, traits_).cut_part(contours_, critical_, part_);
+    lap(times_.cut);
+    const std::size_t patches = Reeb_graph_internal::label_patches(base(), part_, outside_);
+    lap(times_.patches);
+    assembly_ = Reeb_graph_internal::Reeb_graph_assembler<Traits, Order, input_vertex_descriptor>(
+        part_, patches, order, classes_, contours_, input_vertex_, traits_)(rg);
+    lap(times_.assemble);
+    make_whole_cut_ = [order_ptr](const Reeb_graph_builder& b) {
+      Reeb_graph_internal::Contour_cutter<Traits, Order>(b.base(), *order_ptr, b.traits_).cut_whole_mesh(b.contours_, b.whole_);
+      Reeb_graph_internal::copy_patch_labels(b.part_, b.outside_, b.whole_);
+    };
+  }
+
+  // The loop-saddle path: sort, sweep, trace and cut the loop saddles only, sweep the cut
+  // surface, merge its join and split trees into contour trees and glue them.
+  template <class Order, class ReebGraph>
+  void loop_saddle_graph(const Order& order, ReebGraph& rg, Stopwatch& lap)
+  {
+    namespace RGI = Reeb_graph_internal;
+    const std::vector<std::uint32_t> by_rank = RGI::vertices_in_order(order);
+    std::vector<std::uint32_t> rank(by_rank.size());
+    for(std::uint32_t r = 0; r < by_rank.size(); ++r) rank[by_rank[r]] = r;
+    saddles_by_value_.clear();
+    bool has_border = false;
+    for(std::uint32_t v : by_rank) {
+      if(classes_[v].type == Critical_point_type::saddle && !classes_[v].isolated) saddles_by_value_.push_back(v);
+      has_border = has_border || classes_[v].on_border;
+    }
+    lap(times_.sort);
+    RGI::Sweep_graph g;
+    g.rows = RGI::numbered_vertex_adjacency(base(), [&rank](vertex_descriptor v) { return rank[std::size_t(v)]; }, rank.size());
+    g.absent.resize(by_rank.size());
+    for(std::size_t r = 0; r < by_rank.size(); ++r) g.absent[r] = classes_[by_rank[r]].isolated;
+    std::vector<RGI::Saddle_sweep> at_saddle(saddles_by_value_.size());
+    std::vector<std::uint32_t> sets;
+    RGI::Merge_tree join = RGI::sweep_merge_tree<true>(g, sets,
+        RGI::Saddle_sweep_visitor<true, Cut_mesh, Order>(base(), order, classes_, by_rank, rank, has_border, at_saddle));
+    RGI::Merge_tree split = RGI::sweep_merge_tree<false>(g, sets,
+        RGI::Saddle_sweep_visitor<false, Cut_mesh, Order>(base(), order, classes_, by_rank, rank, has_border, at_saddle));
+    std::vector<std::size_t> traced;
+    for(std::size_t i = 0; i < saddles_by_value_.size(); ++i)
+      if(!RGI::is_settled(classes_[saddles_by_value_[i]], at_saddle[i])) traced.push_back(saddles_by_value_[i]);
+    lap(times_.sweeps);
+    trace_contours(order, traced);
+    lap(times_.trace);
+    if(!traced.empty()) cut_along_loop_saddles(order, traced, rank, g, lap);
+    if(!traced.empty()) {
+      join = RGI::sweep_merge_tree<true>(g, sets, RGI::No_sweep_visitor());
+      split = RGI::sweep_merge_tree<false>(g, sets, RGI::No_sweep_visitor());
+      lap(times_.sweeps);
+    }
+    sets = {};
+    const RGI::Contour_tree_arcs ct = RGI::merge_join_split_trees(g, join, split);
+    join = {};
+    split = {};
+    lap(times_.contour_tree);
+    const RGI::Glued_graph glued = RGI::glue_contour_trees(g, ct, by_rank, classes_, loop_node_of_vertex_, loop_arc_of_vertex_);
+    build_loop_saddle_graph(glued, order, rg);
+    lap(times_.assemble);
+  }
+
+  template <class Order>
+  void cut_along_loop_saddles(const Order& order, const std::vector<std::size_t>& traced,
+                              const std::vector<std::uint32_t>& rank, Reeb_graph_internal::Sweep_graph& g, Stopwatch& lap)
+  {
+    Reeb_graph_internal::Contour_cutter<Traits, Order>(base(), order, traits_).cut_part(contours_, traced, part_);
+    lap(times_.cut);
+    Reeb_graph_internal::label_patches(base(), part_, outside_);
+    std::vector<char> is_traced(classes_.size(), 0);
+    for(std::size_t s : traced) is_traced[s] = 1;
+    Reeb_graph_internal::Cut_graph_maker<Point_3>(base(), part_, outside_, is_traced, rank)(contours_, g);
+    lap(times_.patches);
+  }
+
+  // The nodes and arcs of the glued graph into `rg`; each arc is embedded through its lower
+  // node, the centroids of its vertices in four bins of value, and its upper node.
+  template <class Order, class ReebGraph>
+  void build_loop_saddle_graph(const Reeb_graph_internal::Glued_graph& glued, const Order& order, ReebGraph& rg)
+  {
+    rg.clear();
+    for(std::size_t v : glued.nodes)
+      Reeb_graph_internal::fill_reeb_graph_node(rg[add_vertex(rg)], v, input_vertex_[v], classes_[v],
+                                                typename Traits::FT(order.value(v)), point(v));
+    loop_arc_ends_.clear();
+    std::vector<std::size_t> members;
+    for(std::size_t i = 0; i < glued.arcs.size(); ++i) {
+      const auto& a = glued.arcs[i];
+      const auto e = add_edge(a.lower, a.upper, rg).first;
+      rg[e].patch = i;
+      members.clear();
+      members.assign(glued.members.begin() + a.first, glued.members.begin() + a.last);
+      rg[e].embedding = arc_embedding(glued.nodes[a.lower], glued.nodes[a.upper], members, order);
+      loop_arc_ends_.emplace_back(a.lower, a.upper);
+    }
+  }
+
+  const Point_3& point(std::size_t v) const { return base().point(vertex_descriptor(typename Cut_mesh::size_type(v))); }
+
+  template <class Order>
+  std::vector<Point_3> arc_embedding(std::size_t lower, std::size_t upper, const std::vector<std::size_t>& members,
+                                     const Order& order) const
+  {
+    const int bins = 4;
+    std::vector<Point_3> poly{point(lower)}, bin;
+    const double f0 = CGAL::to_double(order.value(lower)), f1 = CGAL::to_double(order.value(upper));
+    auto bin_of = [&](std::size_t v) {
+      const double t = (CGAL::to_double(order.value(v)) - f0) / (f1 - f0);
+      return t >= 0 ? (std::min)(int(t * bins), bins - 1) : 0;   // 0 for a NaN (f0 == f1) too
+    };
+    for(std::size_t k = 0; k < members.size();) {
+      const int b = bin_of(members[k]);
+      bin.clear();
+      for(; k < members.size() && bin_of(members[k]) == b; ++k) bin.push_back(point(members[k]));
+      poly.push_back(traits_.construct_barycenter_object()(bin));
+    }
+    poly.push_back(point(upper));
+    return poly;
+  }
+
+  // The all-saddle cut that the segmentation and the hierarchy read, after a computation by
+  // loop saddles: made on first use, its arcs numbered as those of the graph already returned.
+  void complete_all_saddles() const
+  {
+    if(!complete_all_saddles_) return;
+    auto complete = std::move(complete_all_saddles_);
+    complete_all_saddles_ = nullptr;
+    complete(const_cast<Reeb_graph_builder&>(*this));
+  }
+
+  template <class Order>
+  void complete_all_saddles(const std::shared_ptr<Order>& order_ptr)
+  {
+    const Reeb_graph_step_times times = times_;
+    const std::size_t traced = traced_saddles_;
+    Reeb_graph<TriangleMesh, Traits> all;
+    Stopwatch lap;
+    all_saddle_graph(order_ptr, all, lap);
+    times_ = times;
+    traced_saddles_ = traced;
+    number_arcs_as_loop_path(all);
+  }
+
+  // Gives the arcs of the all-saddle assembly the numbers of the arcs of the loop-saddle graph
+  // with the same vertices (or, without vertices, the same ends); the two graphs must be equal.
+  template <class Graph>
+  void number_arcs_as_loop_path(const Graph& all)
+  {
+    auto disagree = [](const char* what) {
+      throw Reeb_graph_error(std::string("internal error: the all-saddle and loop-saddle graphs differ (") + what + ")");
+    };
+    if(assembly_.node_of_vertex != loop_node_of_vertex_ || num_edges(all) != loop_arc_ends_.size()) disagree("nodes or arcs");
+    const std::size_t none = Reeb_graph_internal::none;
+    std::vector<std::size_t> loop_of(num_edges(all), none);
+    std::vector<char> used(loop_arc_ends_.size(), 0);
+    for(std::size_t i = 0; i < classes_.size(); ++i) {
+      const std::size_t a = all_saddle_arc_of_vertex(i), l = arc_of_vertex(i);
+      if(a == no_reeb_arc && l == no_reeb_arc) continue;
+      if(a == no_reeb_arc || l == no_reeb_arc || (loop_of[a] != none && loop_of[a] != l)) disagree("vertex arcs");
+      loop_of[a] = l;
+      used[l] = 1;
+    }
+    for(auto e : CGAL::make_range(edges(all))) {
+      std::size_t& l = loop_of[all[e].patch];
+      for(std::size_t k = 0; l == none && k < used.size(); ++k)
+        if(!used[k] && loop_arc_ends_[k] == std::make_pair(std::size_t(source(e, all)), std::size_t(target(e, all)))) {
+          l = k;
+          used[k] = 1;
+        }
+      if(l == none) disagree("arcs without vertices");
+    }
+    for(std::size_t& a : assembly_.arc_of_patch) a = loop_of[a];
+  }
+
+  std::size_t all_saddle_arc_of_vertex(std::size_t i) const
+  {
+    if(assembly_.node_of_vertex[i] != Reeb_graph_internal::none || classes_[i].isolated) return no_reeb_arc;
+    return assembly_.arc_of_patch[Reeb_graph_internal::patch_of_input_vertex(base(), part_, patch_map(part_), outside_, i)];
+  }
+
   static typename Cut_mesh::template Property_map<typename Cut_mesh::Face_index, std::size_t>
   patch_map(const Reeb_graph_internal::Cut_mesh<Point_3>& cut)
   { return cut.mesh.template property_map<typename Cut_mesh::Face_index, std::size_t>("f:patch").first; }
 
   const Reeb_graph_internal::Cut_mesh<Point_3>& whole_cut() const
   {
+    complete_all_saddles();
     if(make_whole_cut_) {
       make_whole_cut_(*this);
       make_whole_cut_ = nullptr;
@@ -404,6 +618,16 @@ private:
   Reeb_graph_internal::Assembly assembly_;
   Reeb_graph_step_times times_;
   unsigned saddle_order_seed_ = 0;
+  Reeb_graph_contouring contouring_ = Reeb_graph_contouring::automatic;
+  Reeb_graph_contouring used_ = Reeb_graph_contouring::all_saddles;
+  std::size_t traced_saddles_ = 0;
+  std::size_t memory_limit_ = Reeb_graph_internal::available_memory();
+  // The loop-saddle path's graph: node and arc of every input vertex, ends of every arc; and
+  // the completion of the all-saddle cut, pending after a computation by that path.
+  std::vector<std::size_t> loop_node_of_vertex_;
+  std::vector<std::uint32_t> loop_arc_of_vertex_;
+  std::vector<std::pair<std::size_t, std::size_t> > loop_arc_ends_;
+  mutable std::function<void(Reeb_graph_builder&)> complete_all_saddles_;
   std::vector<std::size_t> saddles_by_value_;
 };
 

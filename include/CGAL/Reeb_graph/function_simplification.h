@@ -8,6 +8,7 @@
 #define CGAL_REEB_GRAPH_FUNCTION_SIMPLIFICATION_H
 
 #include <CGAL/Reeb_graph/height_function.h>
+#include <CGAL/Reeb_graph/internal/sort_in_vertex_order.h>
 #include <CGAL/Reeb_graph_traits.h>
 
 #include <algorithm>
@@ -48,39 +49,8 @@ struct Sweep_order
   { return upward ? less(f[a], id[a], f[b], id[b]) : less(f[b], id[b], f[a], id[a]); }
 };
 
-// A vertex's value with its index, sorted as a pair: the comparisons then read no other array.
-struct Keyed_value { double value; std::uint32_t index; };
-
-// Sorts `keyed` in the order `less`, which must order by value first (the flooding relies on
-// it too). The pairs are put into about n/4 buckets by value, each bucket is sorted with `less`,
-// and one more pass checks the result with it: false when `less` disagrees with the values.
-// On noisy values this is twice as fast as a sort of all pairs.
-template <class Less>
-bool sort_in_vertex_order(std::vector<Keyed_value>& keyed, const Less& less)
-{
-  auto before = [&less](const Keyed_value& a, const Keyed_value& b) { return less(a.value, a.index, b.value, b.index); };
-  const std::size_t n = keyed.size();
-  CGAL_precondition(n > 0);
-  const auto range = std::minmax_element(keyed.begin(), keyed.end(),
-                                         [](const Keyed_value& a, const Keyed_value& b) { return a.value < b.value; });
-  const double low = range.first->value;
-  const std::size_t buckets = n / 4 + 1;
-  const double scale = double(buckets) / (range.second->value - low);
-  if(!(scale > 0 && scale < std::numeric_limits<double>::infinity())) {   // all equal, or the range overflows
-    std::sort(keyed.begin(), keyed.end(), before);
-    return true;
-  }
-  auto bucket = [&](double v) { return (std::min)(std::size_t((v - low) * scale), buckets - 1); };
-  std::vector<std::uint32_t> start(buckets + 1, 0);
-  for(const Keyed_value& x : keyed) ++start[bucket(x.value) + 1];
-  std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<Keyed_value> sorted(n);
-  std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
-  for(const Keyed_value& x : keyed) sorted[next[bucket(x.value)]++] = x;
-  keyed.swap(sorted);
-  for(std::size_t b = 0; b + 1 < start.size(); ++b) std::sort(keyed.begin() + start[b], keyed.begin() + start[b + 1], before);
-  return std::is_sorted(keyed.begin(), keyed.end(), before);
-}
+using Reeb_graph_internal::Keyed_value;
+using Reeb_graph_internal::sort_in_vertex_order;
 
 // The extrema (of rank-numbered vertices, swept upward for minima, downward for maxima) whose
 // persistence (elder rule: of two merging components, the one of the younger extremum dies)

@@ -45,6 +45,20 @@ struct Assembly
   std::vector<std::size_t> node_of_vertex;   // none for vertices that are not nodes
 };
 
+// The bundle of the node of critical vertex v (input index), for both paths.
+template <class Node, class InputVertex, class FT, class Point>
+void fill_reeb_graph_node(Node& node, std::size_t v, const InputVertex& input_vertex, const Vertex_class& c,
+                          const FT& value, const Point& point)
+{
+  node.vertex = input_vertex;
+  node.vertex_index = v;
+  node.type = c.type;
+  node.value = value;
+  node.point = point;
+  node.multiplicity = c.multiplicity;
+  node.on_border = c.on_border;
+}
+
 template <class Traits, class Order, class InputVertex>
 class Reeb_graph_assembler
 {
@@ -176,14 +190,8 @@ private:
     rg.clear();
     for(std::size_t v : nodes) {
       out.node_of_vertex[v] = add_vertex(rg);
-      auto& node = rg[out.node_of_vertex[v]];
-      node.vertex = input_vertex_[v];
-      node.vertex_index = v;
-      node.type = classes_[v].type;
-      node.value = typename Traits::FT(order_.value(v));
-      node.point = point(v);
-      node.multiplicity = classes_[v].multiplicity;
-      node.on_border = classes_[v].on_border;
+      fill_reeb_graph_node(rg[out.node_of_vertex[v]], v, input_vertex_[v], classes_[v],
+                           typename Traits::FT(order_.value(v)), point(v));
     }
     // One arc per group of merged patches, starting at the member whose lower end is a node.
     struct Arc { std::size_t lower, upper, first_patch; };

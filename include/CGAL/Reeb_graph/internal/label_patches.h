@@ -122,6 +122,22 @@ std::size_t label_patches(const Surface_mesh<Point_3>& input, Cut_mesh<Point_3>&
   return patches;
 }
 
+// The patch of input vertex `u` (on a face) when `cut` is the cut of a part of `input`: that of
+// a face around it, of the part (`patch` is its "f:patch") or outside it.
+template <class Point_3, class PatchMap>
+std::size_t patch_of_input_vertex(const Surface_mesh<Point_3>& input, const Cut_mesh<Point_3>& cut,
+                                  const PatchMap& patch, const Outside_patches& outside, std::size_t u)
+{
+  typedef typename Surface_mesh<Point_3>::Vertex_index Vertex;
+  auto face_around = [](Vertex v, const Surface_mesh<Point_3>& m) {
+    const auto h = halfedge(v, m);
+    return face(is_border(h, m) ? opposite(next(h, m), m) : h, m);
+  };
+  if(!cut.part_vertices.contains(u))
+    return outside.patch_of_input_face(face_around(Vertex(typename Surface_mesh<Point_3>::size_type(u)), input));
+  return patch[face_around(cut.vertex_of_input(u), cut.mesh)];
+}
+
 // Fills "f:patch" of `whole`, the cut of the whole input, from the labels of `part`, a cut of
 // a part of it along the same contours: both cuts added the same faces in the same order.
 template <class Point_3>

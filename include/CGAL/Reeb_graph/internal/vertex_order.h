@@ -49,6 +49,8 @@ public:
   const std::vector<Value>& values() const { return values_; }
 
   bool less(std::size_t a, std::size_t b) const { return less_(values_[a], a, values_[b], b); }
+  // The traits' predicate itself, on (value, index) pairs.
+  const typename Traits::Less_in_vertex_order& less_in_vertex_order() const { return less_; }
 
 private:
   template <class T>

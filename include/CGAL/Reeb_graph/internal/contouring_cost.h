@@ -1,0 +1,95 @@
+// Copyright (c) 2026 The Reeb_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// What the two graph paths cost, for the automatic choice between them, and what the cut along
+// all the critical contours needs in memory, checked before it is made.
+
+#ifndef CGAL_REEB_GRAPH_INTERNAL_CONTOURING_COST_H
+#define CGAL_REEB_GRAPH_INTERNAL_CONTOURING_COST_H
+
+#include <CGAL/Reeb_graph/Reeb_graph_types.h>
+#include <CGAL/Reeb_graph/internal/trace_critical_contours.h>
+
+#include <cstddef>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <unistd.h>
+#endif
+
+namespace CGAL {
+namespace Reeb_graph_internal {
+
+// Measured by the benchmark ("paths" section): the loop-saddle path costs about as much as the
+// all-saddle path would if the contours crossed `loop_path_crossings_per_vertex` edges per
+// vertex (its sort, sweeps and contour trees against the tracing and cut of every crossing).
+constexpr double loop_path_crossings_per_vertex = 1.0;
+// The saddles whose contours are traced to estimate the length of all of them.
+constexpr std::size_t sampled_saddles = 32;
+
+// Whether the loop-saddle path is expected to be faster than the all-saddle one on this function:
+// the total length of the critical contours is estimated from an even sample of the saddles
+// (in vertex order, which is unrelated to their values), each traced as the all-saddle path would.
+template <class Mesh, class Order>
+bool loop_saddles_are_cheaper(const Mesh& m, const Order& order, const std::vector<std::size_t>& saddles)
+{
+  if(saddles.empty()) return false;
+  const std::size_t step = (saddles.size() + sampled_saddles - 1) / sampled_saddles;
+  std::size_t sampled = 0, crossings = 0;
+  std::vector<Critical_contour<Mesh> > contours;
+  for(std::size_t i = 0; i < saddles.size(); i += step, ++sampled) {
+    contours.clear();
+    trace_saddle_contours(typename boost::graph_traits<Mesh>::vertex_descriptor(typename Mesh::size_type(saddles[i])),
+                          m, order, contours);
+    for(const auto& c : contours) crossings += c.crossed.size();
+  }
+  const double estimated_length = double(crossings) / double(sampled) * double(saddles.size());
+  return estimated_length > loop_path_crossings_per_vertex * double(num_vertices(m));
+}
+
+// The memory this process can still get: MemAvailable of /proc/meminfo on Linux, else the free
+// physical pages; no limit when neither is known.
+inline std::size_t available_memory()
+{
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  std::size_t kb = 0;
+  while(meminfo >> key >> kb) {
+    if(key == "MemAvailable:") return kb * 1024;
+    meminfo.ignore((std::numeric_limits<std::streamsize>::max)(), '\n');
+  }
+#if defined(_SC_AVPHYS_PAGES) && defined(_SC_PAGESIZE)
+  const long pages = sysconf(_SC_AVPHYS_PAGES), size = sysconf(_SC_PAGESIZE);
+  if(pages > 0 && size > 0) return std::size_t(pages) * std::size_t(size);
+#endif
+  return (std::numeric_limits<std::size_t>::max)();
+}
+
+// Measured (noisy tori, igea with noise): the cut of the part around the contours takes about
+// this many bytes per crossing (its vertices, edges, faces, their properties and the crossings).
+constexpr double cut_bytes_per_crossing = 250;
+
+// Throws, before a cut along all the critical contours is made, when `crossings` of them would
+// take more than `limit` bytes.
+inline void check_cut_fits_in_memory(std::size_t crossings, std::size_t contours, std::size_t limit)
+{
+  const double need = cut_bytes_per_crossing * double(crossings);
+  if(need <= double(limit)) return;
+  std::ostringstream os;
+  os.precision(3);
+  os << "the cut along all " << contours << " critical contours would insert " << crossings
+     << " crossings and need about " << need / 1e9 << " GB, more than the " << double(limit) / 1e9
+     << " GB of memory available: compute the graph by loop saddles without the segmentation "
+        "(the tool: without --out), or remove the small extrema first (simplify_scalar_function, "
+        "the tool's --prune)";
+  throw Reeb_graph_error(os.str());
+}
+
+} // namespace Reeb_graph_internal
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,277 @@
+// Copyright (c) 2026 The Reeb_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Steps 4 and 6 of the loop-saddle path: the pieces of the surface cut along the contours of
+// the loop saddles, as a graph for the sweeps; and their contour trees glued back into the
+// Reeb graph.
+//
+// The cut boundary is one value: every point of a cut contour sits at the level of its saddle.
+// So each boundary curve that the cut makes is one virtual node at that level, a minimum of the
+// piece above it or a maximum of the piece below. A piece meets each cut saddle along one curve
+// at most (two would close a cycle whose highest node is inside the piece, but such a node has a
+// deficit and was cut), so a virtual node is a (saddle, piece) pair. The glue identifies all the
+// virtual nodes of a saddle with it; the nodes of the graph are then the vertices whose arcs are
+// not one below and one above.
+
+#ifndef CGAL_REEB_GRAPH_INTERNAL_GLUE_PIECES_H
+#define CGAL_REEB_GRAPH_INTERNAL_GLUE_PIECES_H
+
+#include <CGAL/Reeb_graph/internal/classify_critical_points.h>
+#include <CGAL/Reeb_graph/internal/contour_tree.h>
+#include <CGAL/Reeb_graph/internal/label_patches.h>
+#include <CGAL/Reeb_graph/internal/trace_critical_contours.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Reeb_graph_internal {
+
+// Turns `g`, the input vertices by rank, into the graph of the cut surface: the traced saddles
+// become absent, each crossed edge and each edge to a traced saddle ends, on the side of each
+// input vertex, at the virtual node of its piece; the virtual nodes get the edges of the cut
+// part that leave them (halves of crossed edges, diagonals, edges from the saddle).
+template <class Point_3>
+class Cut_graph_maker
+{
+  typedef Surface_mesh<Point_3> Mesh;
+  typedef typename Mesh::size_type size_type;
+  typedef typename Mesh::Vertex_index vertex_descriptor;
+  typedef std::pair<std::uint32_t, std::size_t> Key;   // (saddle rank, piece)
+
+public:
+  Cut_graph_maker(const Mesh& input, const Cut_mesh<Point_3>& part, const Outside_patches& outside,
+                  const std::vector<char>& traced, const std::vector<std::uint32_t>& rank)
+    : input_(input), part_(part), outside_(outside), traced_(traced), rank_(rank),
+      patch_(part.mesh.template property_map<typename Mesh::Face_index, std::size_t>("f:patch").first)
+  {}
+
+  void operator()(const std::vector<Critical_contour<Mesh> >& contours, Sweep_graph& g)
+  {
+    n_ = g.input_size();
+    collect_virtual_nodes();
+    g.virtual_level.clear();
+    for(const Key& k : keys_) g.virtual_level.push_back(k.first);
+    g.virtual_rows.assign(keys_.size(), {});
+    link_virtual_nodes(g);
+    end_crossed_edges(contours, g);
+    end_edges_at_traced_saddles(contours, g);
+    for(std::size_t v = 0; v < traced_.size(); ++v)
+      if(traced_[v]) g.absent[rank_[v]] = 1;
+  }
+
+private:
+  std::size_t piece_of_edge(typename Mesh::Edge_index e) const
+  {
+    const auto h = halfedge(e, part_.mesh);
+    return patch_[face(is_border(h, part_.mesh) ? opposite(h, part_.mesh) : h, part_.mesh)];
+  }
+
+  bool is_cut_vertex(vertex_descriptor z) const
+  { return std::size_t(z) >= part_.input_vertices || traced_[part_.key(z)]; }
+
+  std::uint32_t virtual_node(std::uint32_t saddle_rank, std::size_t piece) const
+  {
+    const auto it = std::lower_bound(keys_.begin(), keys_.end(), Key(saddle_rank, piece));
+    CGAL_assertion(it != keys_.end() && *it == Key(saddle_rank, piece));
+    return n_ + std::uint32_t(it - keys_.begin());
+  }
+
+  // The node of an end of a part edge in the piece of the edge.
+  std::uint32_t node(vertex_descriptor z, std::size_t piece) const
+  {
+    const std::uint32_t r = rank_[part_.key(z)];
+    return is_cut_vertex(z) ? virtual_node(r, piece) : r;
+  }
+
+  // Every non-contour edge of the part with a cut end meets the curve of that end in its piece.
+  template <class F>
+  void for_each_edge_at_cut(const F& f) const
+  {
+    for(auto e : edges(part_.mesh)) {
+      if(part_.is_contour[e]) continue;
+      const auto h = halfedge(e, part_.mesh);
+      const vertex_descriptor a = source(h, part_.mesh), b = target(h, part_.mesh);
+      if(is_cut_vertex(a) || is_cut_vertex(b)) f(a, b, piece_of_edge(e));
+    }
+  }
+
+  void collect_virtual_nodes()
+  {
+    keys_.clear();
+    for_each_edge_at_cut([&](vertex_descriptor a, vertex_descriptor b, std::size_t piece) {
+      for(vertex_descriptor z : {a, b})
+        if(is_cut_vertex(z)) keys_.emplace_back(rank_[part_.key(z)], piece);
+    });
+    std::sort(keys_.begin(), keys_.end());
+    keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
+  }
+
+  void link_virtual_nodes(Sweep_graph& g) const
+  {
+    for_each_edge_at_cut([&](vertex_descriptor a, vertex_descriptor b, std::size_t piece) {
+      const std::uint32_t x = node(a, piece), y = node(b, piece);
+      if(x == y) return;
+      if(x >= n_) g.virtual_rows[x - n_].push_back(y);
+      if(y >= n_) g.virtual_rows[y - n_].push_back(x);
+    });
+  }
+
+  // In the row of input vertex u, the neighbour `from` becomes `to`.
+  void redirect(Sweep_graph& g, std::size_t u, std::uint32_t from, std::uint32_t to) const
+  {
+    const std::uint32_t r = rank_[u];
+    for(std::uint32_t k = g.rows.offset[r]; k != g.rows.offset[r + 1]; ++k)
+      if(g.rows.neighbour[k] == from) { g.rows.neighbour[k] = to; return; }
+    throw Reeb_graph_error("internal error: a crossed edge is missing from the vertex adjacency");
+  }
+
+  // A crossed edge ends, on each side, at the curve of the nearest contour that crosses it.
+  void end_crossed_edges(const std::vector<Critical_contour<Mesh> >& contours, Sweep_graph& g)
+  {
+    struct Crossed { std::size_t lower, upper; std::uint32_t saddle_rank; };
+    std::vector<Crossed> crossed;
+    for(std::size_t c = 0; c < part_.contour_crossings.size(); ++c) {
+      const std::uint32_t s = rank_[contours[c].saddle];
+      for(const auto& x : part_.contour_crossings[c]) crossed.push_back({x.lower, x.upper, s});
+    }
+    std::sort(crossed.begin(), crossed.end(), [](const Crossed& a, const Crossed& b) {
+      return a.lower != b.lower ? a.lower < b.lower : a.upper != b.upper ? a.upper < b.upper : a.saddle_rank < b.saddle_rank;
+    });
+    crossed_edges_.clear();
+    for(std::size_t i = 0; i < crossed.size();) {
+      std::size_t j = i;
+      while(j + 1 < crossed.size() && crossed[j + 1].lower == crossed[i].lower && crossed[j + 1].upper == crossed[i].upper) ++j;
+      const std::size_t a = crossed[i].lower, b = crossed[i].upper;
+      crossed_edges_.emplace_back(std::min(a, b), std::max(a, b));
+      if(!traced_[a]) redirect(g, a, rank_[b], virtual_node(crossed[i].saddle_rank, piece_of_input_vertex(a)));
+      if(!traced_[b]) redirect(g, b, rank_[a], virtual_node(crossed[j].saddle_rank, piece_of_input_vertex(b)));
+      i = j + 1;
+    }
+    std::sort(crossed_edges_.begin(), crossed_edges_.end());
+  }
+
+  // An uncrossed edge from a traced saddle s ends at the curve of s in the piece of its other end.
+  void end_edges_at_traced_saddles(const std::vector<Critical_contour<Mesh> >& contours, Sweep_graph& g) const
+  {
+    std::vector<std::size_t> saddles;
+    for(const auto& c : contours) saddles.push_back(c.saddle);
+    std::sort(saddles.begin(), saddles.end());
+    saddles.erase(std::unique(saddles.begin(), saddles.end()), saddles.end());
+    for(std::size_t s : saddles)
+      for(auto h : halfedges_around_target(halfedge(vertex_descriptor(size_type(s)), input_), input_)) {
+        const std::size_t u = source(h, input_);
+        if(traced_[u] || std::binary_search(crossed_edges_.begin(), crossed_edges_.end(),
+                                            std::make_pair(std::min(u, s), std::max(u, s)))) continue;
+        redirect(g, u, rank_[s], virtual_node(rank_[s], piece_of_input_vertex(u)));
+      }
+  }
+
+  std::size_t piece_of_input_vertex(std::size_t u) const { return patch_of_input_vertex(input_, part_, patch_, outside_, u); }
+
+  const Mesh& input_;
+  const Cut_mesh<Point_3>& part_;
+  const Outside_patches& outside_;
+  const std::vector<char>& traced_;
+  const std::vector<std::uint32_t>& rank_;
+  typename Mesh::template Property_map<typename Mesh::Face_index, std::size_t> patch_;
+  std::uint32_t n_ = 0;
+  std::vector<Key> keys_;
+  std::vector<std::pair<std::size_t, std::size_t> > crossed_edges_;
+};
+
+// The Reeb graph glued from the contour trees of the pieces: its nodes (input vertex indices,
+// in the vertex order), its arcs sorted by their ends and then by their smallest input vertex,
+// the arc of every vertex that is not a node, and the embeddings.
+struct Glued_graph
+{
+  struct Arc
+  {
+    std::uint32_t lower, upper;        // node numbers
+    std::size_t smallest_vertex;       // input index; none for an arc without vertices
+    std::size_t first, last;           // its vertices: members[first, last), upward
+  };
+  std::vector<std::size_t> nodes;      // input vertex indices
+  std::vector<Arc> arcs;
+  std::vector<std::uint32_t> members;  // input vertex indices, arc by arc
+};
+
+// Glues the arcs of the contour trees of the pieces of `g`: the virtual nodes of a saddle
+// become the saddle. Fills `node_of_vertex` and `arc_of_vertex` (input indices; none / the arc
+// number).
+inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_arcs& ct,
+                                      const std::vector<std::uint32_t>& by_rank,
+                                      const std::vector<Vertex_class>& classes,
+                                      std::vector<std::size_t>& node_of_vertex,
+                                      std::vector<std::uint32_t>& arc_of_vertex)
+{
+  const std::uint32_t n = g.input_size();
+  auto glued = [&](std::uint32_t x) { return x < n ? x : g.virtual_level[x - n]; };
+  // Ends per node, saturated at 2: a vertex is regular when it has one arc below and one above.
+  std::vector<unsigned char> below(n, 0), above(n, 0);
+  std::vector<unsigned char> virtual_arcs(g.virtual_level.size(), 0);
+  std::vector<std::uint32_t> up(n, no_node);   // the upper end of the arc above a vertex
+  auto for_each_arc = [&](const auto& f) {
+    for(std::uint32_t v = 0; v < ct.other.size(); ++v)
+      if(ct.other[v] != no_node) ct.lower[v] ? f(v, ct.other[v]) : f(ct.other[v], v);
+  };
+  for_each_arc([&](std::uint32_t lo, std::uint32_t hi) {
+    for(std::uint32_t x : {lo, hi}) if(x >= n) ++virtual_arcs[x - n];
+    const std::uint32_t a = glued(lo), b = glued(hi);
+    above[a] = std::min(above[a] + 1, 2);
+    below[b] = std::min(below[b] + 1, 2);
+    up[a] = b;
+  });
+  for(unsigned char k : virtual_arcs)
+    if(k != 1) throw Reeb_graph_error("internal error: a piece meets a cut saddle along several curves");
+  auto is_node = [&](std::uint32_t r) { return below[r] != 1 || above[r] != 1; };
+  Glued_graph out;
+  node_of_vertex.assign(n, none);
+  std::vector<std::uint32_t> node_number(n, no_node);
+  for(std::uint32_t r = 0; r < n; ++r) {
+    const std::size_t v = by_rank[r];
+    if(classes[v].isolated || !is_node(r)) continue;
+    if(classes[v].type == Critical_point_type::regular) {
+      std::ostringstream os;
+      os << "internal error: vertex " << v << " is regular but a node of the glued graph";
+      throw Reeb_graph_error(os.str());
+    }
+    node_number[r] = std::uint32_t(out.nodes.size());
+    node_of_vertex[v] = out.nodes.size();
+    out.nodes.push_back(v);
+  }
+  // Every arc of the glued trees from a node starts an arc of the graph, which goes up through
+  // regular vertices to the next node.
+  out.members.reserve(n);
+  for_each_arc([&](std::uint32_t lo, std::uint32_t hi) {
+    const std::uint32_t a = glued(lo);
+    if(!is_node(a)) return;
+    Glued_graph::Arc arc{node_number[a], 0, none, out.members.size(), 0};
+    std::uint32_t x = glued(hi);
+    for(; !is_node(x); x = up[x]) {
+      out.members.push_back(by_rank[x]);
+      arc.smallest_vertex = std::min<std::size_t>(arc.smallest_vertex, by_rank[x]);
+    }
+    arc.upper = node_number[x];
+    arc.last = out.members.size();
+    out.arcs.push_back(arc);
+  });
+  std::stable_sort(out.arcs.begin(), out.arcs.end(), [](const Glued_graph::Arc& a, const Glued_graph::Arc& b) {
+    return a.lower != b.lower ? a.lower < b.lower : a.upper != b.upper ? a.upper < b.upper : a.smallest_vertex < b.smallest_vertex;
+  });
+  arc_of_vertex.assign(n, no_node);
+  for(std::uint32_t i = 0; i < out.arcs.size(); ++i)
+    for(std::size_t k = out.arcs[i].first; k != out.arcs[i].last; ++k) arc_of_vertex[out.members[k]] = i;
+  return out;
+}
+
+} // namespace Reeb_graph_internal
+} // namespace CGAL
+
+#endif

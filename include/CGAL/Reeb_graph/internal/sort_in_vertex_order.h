@@ -1,0 +1,80 @@
+// Copyright (c) 2026 The Reeb_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The vertices sorted in the vertex order (value, then the traits' tie-break), for the sweeps
+// of the pruning and of the loop-saddle graph.
+
+#ifndef CGAL_REEB_GRAPH_INTERNAL_SORT_IN_VERTEX_ORDER_H
+#define CGAL_REEB_GRAPH_INTERNAL_SORT_IN_VERTEX_ORDER_H
+
+#include <CGAL/assertions.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Reeb_graph_internal {
+
+// A vertex's value with its index, sorted as a pair: the comparisons then read no other array.
+struct Keyed_value { double value; std::uint32_t index; };
+
+// Sorts `keyed` in the order `less`, which must order by value first (the flooding relies on
+// it too). The pairs are put into about n/4 buckets by value, each bucket is sorted with `less`,
+// and one more pass checks the result with it: false when `less` disagrees with the values.
+// On noisy values this is twice as fast as a sort of all pairs.
+template <class Less>
+bool sort_in_vertex_order(std::vector<Keyed_value>& keyed, const Less& less)
+{
+  auto before = [&less](const Keyed_value& a, const Keyed_value& b) { return less(a.value, a.index, b.value, b.index); };
+  const std::size_t n = keyed.size();
+  CGAL_precondition(n > 0);
+  const auto range = std::minmax_element(keyed.begin(), keyed.end(),
+                                         [](const Keyed_value& a, const Keyed_value& b) { return a.value < b.value; });
+  const double low = range.first->value;
+  const std::size_t buckets = n / 4 + 1;
+  const double scale = double(buckets) / (range.second->value - low);
+  if(!(scale > 0 && scale < std::numeric_limits<double>::infinity())) {   // all equal, or the range overflows
+    std::sort(keyed.begin(), keyed.end(), before);
+    return true;
+  }
+  auto bucket = [&](double v) { return (std::min)(std::size_t((v - low) * scale), buckets - 1); };
+  std::vector<std::uint32_t> start(buckets + 1, 0);
+  for(const Keyed_value& x : keyed) ++start[bucket(x.value) + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<Keyed_value> sorted(n);
+  std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+  for(const Keyed_value& x : keyed) sorted[next[bucket(x.value)]++] = x;
+  keyed.swap(sorted);
+  for(std::size_t b = 0; b + 1 < start.size(); ++b) std::sort(keyed.begin() + start[b], keyed.begin() + start[b + 1], before);
+  return std::is_sorted(keyed.begin(), keyed.end(), before);
+}
+
+// The vertices of `order` (a `Vertex_order`) from first to last: by buckets of double values,
+// else, or when the traits' order is not by value first, by one comparison sort.
+template <class Order>
+std::vector<std::uint32_t> vertices_in_order(const Order& order)
+{
+  const std::size_t n = order.size();
+  std::vector<std::uint32_t> sorted(n);
+  if constexpr(std::is_same<typename Order::value_type, double>::value) {
+    std::vector<Keyed_value> keyed(n);
+    for(std::size_t i = 0; i < n; ++i) keyed[i] = {order.value(i), std::uint32_t(i)};
+    if(n == 0 || sort_in_vertex_order(keyed, order.less_in_vertex_order())) {
+      for(std::size_t r = 0; r < n; ++r) sorted[r] = keyed[r].index;
+      return sorted;
+    }
+  }
+  std::iota(sorted.begin(), sorted.end(), std::uint32_t(0));
+  std::sort(sorted.begin(), sorted.end(), [&order](std::uint32_t a, std::uint32_t b) { return order.less(a, b); });
+  return sorted;
+}
+
+} // namespace Reeb_graph_internal
+} // namespace CGAL
+
+#endif
