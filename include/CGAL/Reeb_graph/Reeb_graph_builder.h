@@ -440,11 +440,16 @@ private:
     }
     lap(times_.sort);
     RGI::Sweep_graph g;
-    g.rows = RGI::numbered_vertex_adjacency(base(), [&rank](vertex_descriptor v) { return rank[std::size_t(v)]; }, rank.size());
+    g.rows = RGI::ranked_vertex_adjacency(base(), by_rank, rank);
+    g.by_rank = &by_rank;
     g.absent.resize(by_rank.size());
-    for(std::size_t r = 0; r < by_rank.size(); ++r) g.absent[r] = classes_[by_rank[r]].isolated;
+    g.saddle.resize(by_rank.size());
+    for(std::size_t r = 0; r < by_rank.size(); ++r) {
+      g.absent[r] = classes_[by_rank[r]].isolated;
+      g.saddle[r] = classes_[by_rank[r]].type == Critical_point_type::saddle;
+    }
     std::vector<RGI::Saddle_sweep> at_saddle(saddles_by_value_.size());
-    std::vector<std::uint32_t> sets;
+    RGI::Sweep_sets sets;
     RGI::Merge_tree join = RGI::sweep_merge_tree<true>(g, sets,
         RGI::Saddle_sweep_visitor<true, Cut_mesh, Order>(base(), order, classes_, by_rank, rank, has_border, at_saddle));
     RGI::Merge_tree split = RGI::sweep_merge_tree<false>(g, sets,
@@ -461,12 +466,12 @@ private:
       split = RGI::sweep_merge_tree<false>(g, sets, RGI::No_sweep_visitor());
       lap(times_.sweeps);
     }
-    sets = {};
+    sets = RGI::Sweep_sets();
     const RGI::Contour_tree_arcs ct = RGI::merge_join_split_trees(g, join, split);
     join = {};
     split = {};
     lap(times_.contour_tree);
-    const RGI::Glued_graph glued = RGI::glue_contour_trees(g, ct, by_rank, classes_, loop_node_of_vertex_, loop_arc_of_vertex_);
+    const RGI::Glued_graph glued = RGI::glue_contour_trees(g, ct, classes_, loop_node_of_vertex_, loop_arc_of_vertex_);
     build_loop_saddle_graph(glued, order, rg);
     lap(times_.assemble);
   }
@@ -477,10 +482,10 @@ private:
   {
     Reeb_graph_internal::Contour_cutter<Traits, Order>(base(), order, traits_).cut_part(contours_, traced, part_);
     lap(times_.cut);
-    Reeb_graph_internal::label_patches(base(), part_, outside_);
+    Reeb_graph_internal::label_patches(part_);
     std::vector<char> is_traced(classes_.size(), 0);
     for(std::size_t s : traced) is_traced[s] = 1;
-    Reeb_graph_internal::Cut_graph_maker<Point_3>(base(), part_, outside_, is_traced, rank)(contours_, g);
+    Reeb_graph_internal::Cut_graph_maker<Point_3>(base(), part_, is_traced, rank)(contours_, g);
     lap(times_.patches);
   }
 

@@ -9,9 +9,11 @@
 // So each boundary curve that the cut makes is one virtual node at that level, a minimum of the
 // piece above it or a maximum of the piece below. A piece meets each cut saddle along one curve
 // at most (two would close a cycle whose highest node is inside the piece, but such a node has a
-// deficit and was cut), so a virtual node is a (saddle, piece) pair. The glue identifies all the
-// virtual nodes of a saddle with it; the nodes of the graph are then the vertices whose arcs are
-// not one below and one above.
+// deficit and was cut), so a virtual node is a (saddle, piece) pair. The faces along one side of
+// a curve, the sectors of its saddle included, are connected inside the cut part, so the
+// components of the part alone tell the curves apart: the rest of the mesh is not labelled.
+// The glue identifies all the virtual nodes of a saddle with it; the nodes of the graph are then
+// the vertices whose arcs are not one below and one above.
 
 #ifndef CGAL_REEB_GRAPH_INTERNAL_GLUE_PIECES_H
 #define CGAL_REEB_GRAPH_INTERNAL_GLUE_PIECES_H
@@ -33,7 +35,7 @@
 namespace CGAL {
 namespace Reeb_graph_internal {
 
-// Turns `g`, the input vertices by rank, into the graph of the cut surface: the traced saddles
+// Turns `g`, the graph of the input vertices, into the graph of the cut surface: the traced saddles
 // become absent, each crossed edge and each edge to a traced saddle ends, on the side of each
 // input vertex, at the virtual node of its piece; the virtual nodes get the edges of the cut
 // part that leave them (halves of crossed edges, diagonals, edges from the saddle).
@@ -46,9 +48,10 @@ class Cut_graph_maker
   typedef std::pair<std::uint32_t, std::size_t> Key;   // (saddle rank, piece)
 
 public:
-  Cut_graph_maker(const Mesh& input, const Cut_mesh<Point_3>& part, const Outside_patches& outside,
+  // `part` is the cut of the part around the contours, its "f:patch" the components of the part.
+  Cut_graph_maker(const Mesh& input, const Cut_mesh<Point_3>& part,
                   const std::vector<char>& traced, const std::vector<std::uint32_t>& rank)
-    : input_(input), part_(part), outside_(outside), traced_(traced), rank_(rank),
+    : input_(input), part_(part), traced_(traced), rank_(rank),
       patch_(part.mesh.template property_map<typename Mesh::Face_index, std::size_t>("f:patch").first)
   {}
 
@@ -71,6 +74,14 @@ private:
   {
     const auto h = halfedge(e, part_.mesh);
     return patch_[face(is_border(h, part_.mesh) ? opposite(h, part_.mesh) : h, part_.mesh)];
+  }
+
+  // The piece of the part edge from a to b.
+  std::size_t piece_of_edge(vertex_descriptor a, vertex_descriptor b) const
+  {
+    const auto h = halfedge(a, b, part_.mesh);
+    if(!h.second) throw Reeb_graph_error("internal error: an edge of the cut part is missing");
+    return piece_of_edge(edge(h.first, part_.mesh));
   }
 
   bool is_cut_vertex(vertex_descriptor z) const
@@ -124,22 +135,25 @@ private:
   }
 
   // In the row of input vertex u, the neighbour `from` becomes `to`.
-  void redirect(Sweep_graph& g, std::size_t u, std::uint32_t from, std::uint32_t to) const
+  void redirect(Sweep_graph& g, std::size_t u, std::size_t from, std::uint32_t to) const
   {
-    const std::uint32_t r = rank_[u];
+    const std::uint32_t r = rank_[u], old = rank_[from];
     for(std::uint32_t k = g.rows.offset[r]; k != g.rows.offset[r + 1]; ++k)
-      if(g.rows.neighbour[k] == from) { g.rows.neighbour[k] = to; return; }
+      if(g.rows.neighbour[k] == old) { g.rows.neighbour[k] = to; return; }
     throw Reeb_graph_error("internal error: a crossed edge is missing from the vertex adjacency");
   }
 
   // A crossed edge ends, on each side, at the curve of the nearest contour that crosses it.
   void end_crossed_edges(const std::vector<Critical_contour<Mesh> >& contours, Sweep_graph& g)
   {
-    struct Crossed { std::size_t lower, upper; std::uint32_t saddle_rank; };
+    struct Crossed { std::size_t lower, upper; std::uint32_t saddle_rank; vertex_descriptor point; };
     std::vector<Crossed> crossed;
     for(std::size_t c = 0; c < part_.contour_crossings.size(); ++c) {
       const std::uint32_t s = rank_[contours[c].saddle];
-      for(const auto& x : part_.contour_crossings[c]) crossed.push_back({x.lower, x.upper, s});
+      for(std::size_t j = 0; j < part_.contour_crossings[c].size(); ++j) {
+        const auto& x = part_.contour_crossings[c][j];
+        crossed.push_back({x.lower, x.upper, s, part_.contour_vertices[c][j]});
+      }
     }
     std::sort(crossed.begin(), crossed.end(), [](const Crossed& a, const Crossed& b) {
       return a.lower != b.lower ? a.lower < b.lower : a.upper != b.upper ? a.upper < b.upper : a.saddle_rank < b.saddle_rank;
@@ -150,8 +164,10 @@ private:
       while(j + 1 < crossed.size() && crossed[j + 1].lower == crossed[i].lower && crossed[j + 1].upper == crossed[i].upper) ++j;
       const std::size_t a = crossed[i].lower, b = crossed[i].upper;
       crossed_edges_.emplace_back(std::min(a, b), std::max(a, b));
-      if(!traced_[a]) redirect(g, a, rank_[b], virtual_node(crossed[i].saddle_rank, piece_of_input_vertex(a)));
-      if(!traced_[b]) redirect(g, b, rank_[a], virtual_node(crossed[j].saddle_rank, piece_of_input_vertex(b)));
+      if(!traced_[a])
+        redirect(g, a, b, virtual_node(crossed[i].saddle_rank, piece_of_edge(part_.vertex_of_input(a), crossed[i].point)));
+      if(!traced_[b])
+        redirect(g, b, a, virtual_node(crossed[j].saddle_rank, piece_of_edge(crossed[j].point, part_.vertex_of_input(b))));
       i = j + 1;
     }
     std::sort(crossed_edges_.begin(), crossed_edges_.end());
@@ -169,15 +185,12 @@ private:
         const std::size_t u = source(h, input_);
         if(traced_[u] || std::binary_search(crossed_edges_.begin(), crossed_edges_.end(),
                                             std::make_pair(std::min(u, s), std::max(u, s)))) continue;
-        redirect(g, u, rank_[s], virtual_node(rank_[s], piece_of_input_vertex(u)));
+        redirect(g, u, s, virtual_node(rank_[s], piece_of_edge(part_.vertex_of_input(u), part_.vertex_of_input(s))));
       }
   }
 
-  std::size_t piece_of_input_vertex(std::size_t u) const { return patch_of_input_vertex(input_, part_, patch_, outside_, u); }
-
   const Mesh& input_;
   const Cut_mesh<Point_3>& part_;
-  const Outside_patches& outside_;
   const std::vector<char>& traced_;
   const std::vector<std::uint32_t>& rank_;
   typename Mesh::template Property_map<typename Mesh::Face_index, std::size_t> patch_;
@@ -199,19 +212,19 @@ struct Glued_graph
   };
   std::vector<std::size_t> nodes;      // input vertex indices
   std::vector<Arc> arcs;
-  std::vector<std::uint32_t> members;  // input vertex indices, arc by arc
+  std::vector<std::uint32_t> members;  // input vertex indices, arc by arc, each arc upward
 };
 
 // Glues the arcs of the contour trees of the pieces of `g`: the virtual nodes of a saddle
 // become the saddle. Fills `node_of_vertex` and `arc_of_vertex` (input indices; none / the arc
 // number).
 inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_arcs& ct,
-                                      const std::vector<std::uint32_t>& by_rank,
                                       const std::vector<Vertex_class>& classes,
                                       std::vector<std::size_t>& node_of_vertex,
                                       std::vector<std::uint32_t>& arc_of_vertex)
 {
   const std::uint32_t n = g.input_size();
+  const std::vector<std::uint32_t>& by_rank = *g.by_rank;
   auto glued = [&](std::uint32_t x) { return x < n ? x : g.virtual_level[x - n]; };
   // Ends per node, saturated at 2: a vertex is regular when it has one arc below and one above.
   std::vector<unsigned char> below(n, 0), above(n, 0);
@@ -235,7 +248,7 @@ inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_a
   node_of_vertex.assign(n, none);
   std::vector<std::uint32_t> node_number(n, no_node);
   for(std::uint32_t r = 0; r < n; ++r) {
-    const std::size_t v = by_rank[r];
+    const std::uint32_t v = by_rank[r];
     if(classes[v].isolated || !is_node(r)) continue;
     if(classes[v].type == Critical_point_type::regular) {
       std::ostringstream os;

@@ -21,30 +21,25 @@ namespace Reeb_graph_internal {
 
 constexpr std::uint32_t no_node = std::uint32_t(-1);
 
-// The graph the sweeps run on. Nodes [0, n) are the input vertices by rank in the vertex order
-// (their rows in `rows`); nodes n + i are virtual nodes at the level of the vertex of rank
-// `virtual_level[i]` (sorted), with rows `virtual_rows[i]`. Absent nodes (vertices on no face,
-// the saddles replaced by virtual nodes) are not swept and are no one's neighbour.
+// The graph the sweeps run on. Nodes [0, n) are the input vertices numbered by rank in the vertex
+// order (`by_rank` gives their input indices), with their rows in `rows`; nodes n + i are virtual
+// nodes at the level of the vertex of rank `virtual_level[i]` (sorted), with rows
+// `virtual_rows[i]`. Absent nodes (vertices on no face, the saddles replaced by virtual nodes)
+// are not swept and are no one's neighbour. The link of a vertex that is not a saddle has one
+// run below it and one above (or none): all its swept neighbours are in one component, which the
+// first of them tells. Numbered by rank, a sweep reads the rows in memory order, and the
+// neighbours of a vertex, close to it in value, have ranks close to its own.
 struct Sweep_graph
 {
   Vertex_adjacency rows;
-  std::vector<char> absent;
+  const std::vector<std::uint32_t>* by_rank = nullptr;
+  std::vector<char> absent, saddle;   // by rank
   std::vector<std::uint32_t> virtual_level;
   std::vector<std::vector<std::uint32_t> > virtual_rows;
 
   std::uint32_t input_size() const { return std::uint32_t(rows.size()); }
   std::size_t size() const { return rows.size() + virtual_level.size(); }
   std::uint32_t level(std::uint32_t v) const { return v < input_size() ? v : virtual_level[v - input_size()]; }
-
-  template <class F>
-  void for_each_neighbour(std::uint32_t v, const F& f) const
-  {
-    if(v < input_size()) {
-      for(std::uint32_t k = rows.offset[v], end = rows.offset[v + 1]; k != end; ++k) f(rows.neighbour[k]);
-    } else {
-      for(std::uint32_t u : virtual_rows[v - input_size()]) f(u);
-    }
-  }
 
   // Calls f(v) for every present node in increasing (upward) or decreasing level; the virtual
   // nodes of one level come together, in the place of their (absent) vertex.
@@ -73,44 +68,78 @@ struct Merge_tree
 struct No_sweep_visitor
 {
   template <class Find>
-  void operator()(std::uint32_t, const std::vector<std::uint32_t>&, const Find&) {}
+  void before_union(std::uint32_t, const std::vector<std::uint32_t>&, const Find&) {}
+  void after_union(std::uint32_t, std::uint32_t) {}
 };
 
-// Sweeps `g` upward (join tree) or downward (split tree). The root of a union-find set is always
-// its last swept node, so the roots met by a node are the tops of the components it joins.
-// `visit(v, roots, find)` is called at each node before it joins `roots`, the distinct
-// components of its swept neighbours; `find` gives the component of any swept node.
-template <bool upward, class Visitor>
-Merge_tree sweep_merge_tree(const Sweep_graph& g, std::vector<std::uint32_t>& set, Visitor&& visit)
+// The union-find sets of a sweep, by rank (so that finds stay short), each with its top: the
+// node swept last, where its component grows from.
+struct Sweep_sets
 {
+  std::vector<std::uint32_t> parent, top;
+  std::vector<unsigned char> rank;
+
+  void reset(std::size_t n) { parent.resize(n); top.resize(n); rank.assign(n, 0); }
+  std::uint32_t find(std::uint32_t x)
+  {
+    while(parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  std::uint32_t unite(std::uint32_t a, std::uint32_t b)
+  {
+    if(rank[a] < rank[b]) std::swap(a, b);
+    parent[b] = a;
+    if(rank[a] == rank[b]) ++rank[a];
+    return a;
+  }
+};
+
+// Sweeps `g` upward (join tree) or downward (split tree). At each node v, `roots` are the
+// distinct components of its swept neighbours, whose tops become its children; they join v.
+// The visitor is told before (`roots`, and `find` for any swept node) and after (the root of
+// the joined component).
+template <bool upward, class Visitor>
+Merge_tree sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& visit)
+{
+  const std::uint32_t n = g.input_size();
   Merge_tree t;
   t.parent.assign(g.size(), no_node);
   t.children.assign(g.size(), 0);
   t.child_xor.assign(g.size(), 0);
-  set.resize(g.size());
-  auto find = [&set](std::uint32_t x) {
-    while(set[x] != x) x = set[x] = set[set[x]];
-    return x;
-  };
+  sets.reset(g.size());
+  auto find = [&sets](std::uint32_t x) { return sets.find(x); };
+  const std::uint32_t* offset = g.rows.offset.data();
+  const std::uint32_t* neighbour = g.rows.neighbour.data();
   std::vector<std::uint32_t> roots;
+  auto meet = [&](std::uint32_t u, std::uint32_t lv) {
+    const std::uint32_t lu = u < n ? u : g.virtual_level[u - n];
+    if(upward ? lu >= lv : lu <= lv) return;
+    const std::uint32_t r = sets.find(u);
+    for(std::uint32_t x : roots) if(x == r) return;
+    roots.push_back(r);
+  };
   g.for_each_in_order<upward>([&](std::uint32_t v) {
-    const std::uint32_t lv = g.level(v);
     roots.clear();
-    g.for_each_neighbour(v, [&](std::uint32_t u) {
-      const std::uint32_t lu = g.level(u);
-      if(upward ? lu < lv : lu > lv) {
-        const std::uint32_t r = find(u);
-        if(std::find(roots.begin(), roots.end(), r) == roots.end()) roots.push_back(r);
-      }
-    });
-    visit(v, roots, find);
-    set[v] = v;
-    for(std::uint32_t r : roots) {
-      t.parent[r] = v;
-      ++t.children[v];
-      t.child_xor[v] ^= r;
-      set[r] = v;
+    if(v < n && !g.saddle[v]) {
+      for(std::uint32_t k = offset[v], end = offset[v + 1]; k != end && roots.empty(); ++k) meet(neighbour[k], v);
+    } else if(v < n) {
+      for(std::uint32_t k = offset[v], end = offset[v + 1]; k != end; ++k) meet(neighbour[k], v);
+    } else {
+      const std::uint32_t lv = g.virtual_level[v - n];
+      for(std::uint32_t u : g.virtual_rows[v - n]) meet(u, lv);
     }
+    visit.before_union(v, roots, find);
+    sets.parent[v] = v;
+    std::uint32_t root = v;
+    for(std::uint32_t r : roots) {
+      const std::uint32_t top = sets.top[r];
+      t.parent[top] = v;
+      t.child_xor[v] ^= top;
+      root = sets.unite(root, r);
+    }
+    t.children[v] = std::uint32_t(roots.size());
+    sets.top[root] = v;
+    visit.after_union(v, root);
   });
   return t;
 }

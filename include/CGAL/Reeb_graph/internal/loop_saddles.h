@@ -100,27 +100,34 @@ public:
   Saddle_sweep_visitor(const Mesh& m, const Order& order, const std::vector<Vertex_class>& classes,
                        const std::vector<std::uint32_t>& by_rank, const std::vector<std::uint32_t>& rank,
                        bool has_border, std::vector<Saddle_sweep>& out)
-    : m_(m), order_(order), classes_(classes), by_rank_(by_rank), rank_(rank), has_border_(has_border),
-      out_(out), next_(upward ? 0 : out.size())
+    : m_(m), order_(order), by_rank_(by_rank), rank_(rank), has_border_(has_border), out_(out),
+      next_(upward ? 0 : out.size())
   {
     if(has_border) across_.assign(by_rank.size(), 0);
+    kind_.assign(by_rank.size(), 0);   // what each vertex needs, by rank: read in sweep order
+    for(std::size_t r = 0; r < by_rank.size(); ++r) {
+      const Vertex_class& c = classes[by_rank[r]];
+      kind_[r] = (c.type == Critical_point_type::saddle && !c.isolated ? saddle : 0) | (c.on_border ? border : 0);
+    }
   }
 
   template <class Find>
-  void operator()(std::uint32_t v, const std::vector<std::uint32_t>& roots, const Find& find)
+  void before_union(std::uint32_t v, const std::vector<std::uint32_t>& roots, const Find& find)
   {
-    const std::size_t iv = by_rank_[v];
-    const Vertex_class& c = classes_[iv];
-    if(c.type == Critical_point_type::saddle) record(iv, find, out_[upward ? next_++ : --next_]);
+    const unsigned char kind = kind_[v];
+    if(kind & saddle) record(by_rank_[v], find, out_[upward ? next_++ : --next_]);
     if(!has_border_) return;
-    std::int32_t across = 0;
-    for(std::uint32_t r : roots) across += across_[r];
-    if(c.on_border)
+    across_here_ = 0;
+    for(std::uint32_t r : roots) across_here_ += across_[r];
+    if(kind & border) {
+      const std::size_t iv = by_rank_[v];
       for(auto h : halfedges_around_target(halfedge(vertex_descriptor(typename Mesh::size_type(iv)), m_), m_))
         if(is_border(h, m_) || is_border(opposite(h, m_), m_))
-          across += is_swept(source(h, m_), iv) ? -1 : 1;
-    across_[v] = across;
+          across_here_ += is_swept(source(h, m_), iv) ? -1 : 1;
+    }
   }
+
+  void after_union(std::uint32_t, std::uint32_t root) { if(has_border_) across_[root] = across_here_; }
 
 private:
   bool is_swept(std::size_t u, std::size_t v) const { return order_.less(u, v) == upward; }
@@ -143,13 +150,15 @@ private:
 
   const Mesh& m_;
   const Order& order_;
-  const std::vector<Vertex_class>& classes_;
   const std::vector<std::uint32_t>& by_rank_;
   const std::vector<std::uint32_t>& rank_;
   const bool has_border_;
   std::vector<Saddle_sweep>& out_;
   std::size_t next_;
+  enum : unsigned char { saddle = 1, border = 2 };
+  std::vector<unsigned char> kind_;
   std::vector<std::int32_t> across_;   // per root
+  std::int32_t across_here_ = 0;
   std::vector<Sector> link_, sectors_;
   std::vector<std::uint32_t> roots_;
 };
