@@ -46,16 +46,50 @@ struct Result
   std::vector<std::size_t> arc_of_vertex;
 };
 
-Result compute(Mesh& m, const std::vector<double>& values)
+Result compute(Mesh& m, const std::vector<double>& values, CGAL::Reeb_graph_contouring contouring)
 {
   Result r;
   auto f = function_map(m, values);
   auto arc = m.add_property_map<vertex_descriptor, std::size_t>("v:test_arc", 0).first;
-  CGAL::compute_reeb_graph(m, f, r.rg, CGAL::parameters::vertex_arc_map(arc));
+  CGAL::compute_reeb_graph(m, f, r.rg, CGAL::parameters::contouring(contouring, CGAL::parameters::vertex_arc_map(arc)));
   for(vertex_descriptor v : vertices(m)) r.arc_of_vertex.push_back(arc[v]);
   m.remove_property_map(arc);
   m.remove_property_map(f);
   return r;
+}
+
+// Whether the two results have the same labelled graph and put the vertices in the same arcs
+// (an arc of one is an arc of the other with the same ends and the same vertices).
+bool same_graph_and_vertex_arcs(const Result& a, const Result& b, const std::string& what)
+{
+  if(labelled(a.rg) != labelled(b.rg)) {
+    std::cerr << what << ": the two paths differ: " << reference::first_difference(labelled(a.rg), labelled(b.rg)) << std::endl;
+    return false;
+  }
+  std::vector<std::size_t> b_of_a(num_edges(a.rg), CGAL::no_reeb_arc);
+  std::vector<std::pair<std::size_t, std::size_t> > ends_a(num_edges(a.rg)), ends_b(num_edges(b.rg));
+  for(auto e : CGAL::make_range(edges(a.rg))) ends_a[a.rg[e].patch] = {a.rg[source(e, a.rg)].vertex_index, a.rg[target(e, a.rg)].vertex_index};
+  for(auto e : CGAL::make_range(edges(b.rg))) ends_b[b.rg[e].patch] = {b.rg[source(e, b.rg)].vertex_index, b.rg[target(e, b.rg)].vertex_index};
+  for(std::size_t i = 0; i < a.arc_of_vertex.size(); ++i) {
+    const std::size_t x = a.arc_of_vertex[i], y = b.arc_of_vertex[i];
+    const bool ok = (x == CGAL::no_reeb_arc) == (y == CGAL::no_reeb_arc) &&
+                    (x == CGAL::no_reeb_arc || (ends_a[x] == ends_b[y] && (b_of_a[x] == CGAL::no_reeb_arc || b_of_a[x] == y)));
+    if(!ok) {
+      std::cerr << what << ": the two paths put vertex " << i << " in different arcs" << std::endl;
+      return false;
+    }
+    if(x != CGAL::no_reeb_arc) b_of_a[x] = y;
+  }
+  return true;
+}
+
+// Both graph paths, which must agree; the all-saddle result.
+Result compute(Mesh& m, const std::vector<double>& values)
+{
+  Result all = compute(m, values, CGAL::Reeb_graph_contouring::all_saddles);
+  const Result loop = compute(m, values, CGAL::Reeb_graph_contouring::loop_saddles);
+  CHECK(same_graph_and_vertex_arcs(all, loop, "loop saddles"));
+  return all;
 }
 
 bool less_in_order(const std::vector<double>& f, std::size_t a, std::size_t b)
@@ -100,15 +134,23 @@ void check_invariants(const Mesh& m, const std::vector<double>& values, const Re
   if(test_harness::failures_in_case() != failures) std::cerr << "  in: " << what << std::endl;
 }
 
-// Exact agreement with the reference, with a readable message on disagreement.
+// Exact agreement of both paths with the reference, with a readable message on disagreement.
 bool agrees_with_reference(Mesh& m, const std::vector<double>& values, const std::string& what)
 {
-  const Result r = compute(m, values);
-  check_invariants(m, values, r, what);
-  const reference::Labelled_multigraph expected = reference_graph(m, values), got = labelled(r.rg);
-  if(expected == got) return true;
-  std::cerr << what << ": differs from the reference: " << reference::first_difference(expected, got) << std::endl;
-  return false;
+  const reference::Labelled_multigraph expected = reference_graph(m, values);
+  const Result all = compute(m, values, CGAL::Reeb_graph_contouring::all_saddles);
+  const Result loop = compute(m, values, CGAL::Reeb_graph_contouring::loop_saddles);
+  bool agree = same_graph_and_vertex_arcs(all, loop, what);
+  for(const Result* r : {&all, &loop}) {
+    const auto contouring = r == &all ? CGAL::Reeb_graph_contouring::all_saddles : CGAL::Reeb_graph_contouring::loop_saddles;
+    check_invariants(m, values, *r, what);
+    const reference::Labelled_multigraph got = labelled(r->rg);
+    if(expected == got) continue;
+    std::cerr << what << (contouring == CGAL::Reeb_graph_contouring::all_saddles ? " (all saddles)" : " (loop saddles)")
+              << ": differs from the reference: " << reference::first_difference(expected, got) << std::endl;
+    agree = false;
+  }
+  return agree;
 }
 
 std::size_t count_multi_saddles(const Graph& rg)
@@ -372,6 +414,90 @@ TEST_CASE("input read in place, copied, or reused for many functions: the same g
   }
 }
 
+TEST_CASE("loop saddles: two traced saddles per loop of a closed surface, whatever the noise")
+{
+  for(int g = 0; g <= 5; ++g) {
+    Mesh m = test_meshes::genus_surface(g, 3);
+    std::vector<std::vector<double> > fields{test_meshes::height_values(m, dx, dy, dz)};
+    for(unsigned seed = 1; seed <= random_fields(3); ++seed) fields.push_back(test_meshes::random_values(m, seed));
+    for(const auto& values : fields) {
+      auto f = function_map(m, values);
+      CGAL::Reeb_graph_builder<Mesh> builder(m);
+      builder.set_contouring(CGAL::Reeb_graph_contouring::loop_saddles);
+      Graph rg;
+      builder(f, rg);
+      CHECK(builder.contouring_used() == CGAL::Reeb_graph_contouring::loop_saddles);
+      if(count_multi_saddles(rg) == 0) CHECK_EQUAL(builder.number_of_traced_saddles(), 2 * std::size_t(g));
+      CHECK(builder.number_of_traced_saddles() <= builder.number_of_saddles());
+      m.remove_property_map(f);
+    }
+  }
+}
+
+TEST_CASE("automatic contouring: all saddles on a smooth function, loop saddles on a noisy one")
+{
+  Mesh m = test_meshes::torus(96, 48);
+  const auto smooth = test_meshes::height_values(m, dx, dy, dz);
+  std::vector<double> noisy = smooth;
+  const auto noise = test_meshes::random_values(m, 4);
+  for(std::size_t i = 0; i < noisy.size(); ++i) noisy[i] += 0.1 * noise[i];
+  for(const auto& [values, expected] : {std::make_pair(smooth, CGAL::Reeb_graph_contouring::all_saddles),
+                                        std::make_pair(noisy, CGAL::Reeb_graph_contouring::loop_saddles)}) {
+    auto f = function_map(m, values);
+    CGAL::Reeb_graph_builder<Mesh> builder(m);
+    Graph rg;
+    builder(f, rg);
+    CHECK(builder.contouring_used() == expected);
+    CHECK(labelled(rg) == labelled(compute(m, values).rg));
+    m.remove_property_map(f);
+  }
+}
+
+TEST_CASE("loop saddles: the segmentation made afterwards numbers its patches as the graph's arcs")
+{
+  for(Mesh m : {test_meshes::genus_surface(2, 3), test_meshes::disk_with_holes(3, 12)}) {
+    const auto values = test_meshes::random_values(m, 9);
+    auto f = function_map(m, values);
+    CGAL::Reeb_graph_builder<Mesh> builder(m);
+    builder.set_contouring(CGAL::Reeb_graph_contouring::loop_saddles);
+    Graph rg;
+    builder(f, rg);
+    const std::size_t traced = builder.number_of_traced_saddles();
+    const auto& cut = builder.cut_mesh();   // traces and cuts every saddle now
+    CHECK_EQUAL(builder.number_of_traced_saddles(), traced);
+    // Every face of the cut mesh at a regular input vertex is in the arc of that vertex.
+    std::size_t checked = 0;
+    for(auto fc : faces(cut))
+      for(auto v : CGAL::vertices_around_face(halfedge(fc, cut), cut)) {
+        const std::size_t i = v;
+        if(i >= num_vertices(m) || builder.arc_of_vertex(i) == CGAL::no_reeb_arc) continue;
+        CHECK_EQUAL(builder.arc_of_face(fc), builder.arc_of_vertex(i));
+        ++checked;
+      }
+    CHECK(checked > num_faces(m));
+    CGAL::Reeb_graph_segmentation<test_meshes::Point> seg;
+    seg.assign(builder, num_edges(rg));
+    CHECK_EQUAL(seg.patches.size(), num_edges(rg));
+    m.remove_property_map(f);
+  }
+}
+
+TEST_CASE("a cut along all the contours that would not fit in memory is refused before it is made")
+{
+  Mesh m = test_meshes::torus(64, 32);
+  auto f = function_map(m, test_meshes::random_values(m, 2));
+  CGAL::Reeb_graph_builder<Mesh> builder(m);
+  builder.set_cut_memory_limit(1000);
+  Graph rg;
+  builder.set_contouring(CGAL::Reeb_graph_contouring::all_saddles);
+  CHECK(test_harness::error_of([&] { builder(f, rg); }).find("GB of memory available") != std::string::npos);
+  builder.set_contouring(CGAL::Reeb_graph_contouring::loop_saddles);
+  builder(f, rg);   // the graph itself needs no such cut
+  CHECK_EQUAL(CGAL::number_of_loops(rg), 1u);
+  CHECK(test_harness::error_of([&] { builder.cut_mesh(); }).find("without --out") != std::string::npos);
+  m.remove_property_map(f);
+}
+
 TEST_CASE("exact kernel gives the same graph")
 {
   typedef CGAL::Exact_predicates_exact_constructions_kernel EK;
@@ -387,9 +513,18 @@ TEST_CASE("exact kernel gives the same graph")
   }
   auto ef = em.add_property_map<Exact_mesh::Vertex_index, double>("v:f", 0.).first;
   for(auto v : vertices(em)) ef[v] = values[std::size_t(v)];
-  CGAL::Reeb_graph<Exact_mesh> erg;
-  CGAL::compute_reeb_graph(em, ef, erg);
-  CHECK(labelled(erg) == labelled(compute(m, values).rg));
+  const auto expected = labelled(compute(m, values).rg);
+  for(auto contouring : {CGAL::Reeb_graph_contouring::all_saddles, CGAL::Reeb_graph_contouring::loop_saddles}) {
+    CGAL::Reeb_graph<Exact_mesh> erg;
+    CGAL::compute_reeb_graph(em, ef, erg, CGAL::parameters::contouring(contouring));
+    CHECK(labelled(erg) == expected);
+    // Exact values: the loop saddles' sort takes the comparison sort.
+    auto exact_f = em.add_property_map<Exact_mesh::Vertex_index, EK::FT>("v:exact_f", 0).first;
+    for(auto v : vertices(em)) exact_f[v] = EK::FT(values[std::size_t(v)]);
+    CGAL::compute_reeb_graph(em, exact_f, erg, CGAL::parameters::contouring(contouring));
+    CHECK(labelled(erg) == expected);
+    em.remove_property_map(exact_f);
+  }
 }
 
 TEST_CASE("the input mesh and function are not modified")

@@ -160,6 +160,11 @@ public:
   /// Sets which saddles the next computations trace (`Reeb_graph_contouring::automatic` by
   /// default: the cheaper path, from the number of saddles and a sample of their contours).
   void set_contouring(Reeb_graph_contouring c) { contouring_ = c; }
+  /// Sets how many bytes a cut along all the critical contours may take (by default, the memory
+  /// available when the builder was made). The all-saddle path, and the segmentation and
+  /// hierarchy after a computation by loop saddles, make such a cut: when the contours, once
+  /// traced, predict more, they throw `Reeb_graph_error` instead of exhausting the memory.
+  void set_cut_memory_limit(std::size_t bytes) { memory_limit_ = bytes; }
   /// The path the last computation took: `all_saddles` or `loop_saddles`.
   Reeb_graph_contouring contouring_used() const { return used_; }
   /// The number of saddles of the last computation (classified from their links).
@@ -440,14 +445,7 @@ private:
     }
     lap(times_.sort);
     RGI::Sweep_graph g;
-    g.rows = RGI::ranked_vertex_adjacency(base(), by_rank, rank);
-    g.by_rank = &by_rank;
-    g.absent.resize(by_rank.size());
-    g.saddle.resize(by_rank.size());
-    for(std::size_t r = 0; r < by_rank.size(); ++r) {
-      g.absent[r] = classes_[by_rank[r]].isolated;
-      g.saddle[r] = classes_[by_rank[r]].type == Critical_point_type::saddle;
-    }
+    RGI::make_sweep_graph(base(), classes_, by_rank, rank, g);
     std::vector<RGI::Saddle_sweep> at_saddle(saddles_by_value_.size());
     RGI::Sweep_sets sets;
     RGI::Merge_tree join = RGI::sweep_merge_tree<true>(g, sets,

@@ -29,6 +29,9 @@ struct Vertex_class
   // on the border (the faces then form several fans).
   bool several_borders = false;
   std::uint32_t rotation = 0;
+  // One link vertex below v and one above (-1 when there is none), for the sweeps of the
+  // loop-saddle path: when v is not a saddle, all its link below (above) is one run.
+  std::uint32_t lower_neighbour = std::uint32_t(-1), upper_neighbour = std::uint32_t(-1);
 };
 
 // What the walks around all the vertices met: their halfedges (each one once when every vertex
@@ -72,6 +75,7 @@ Vertex_class classify_vertex(typename boost::graph_traits<Mesh>::vertex_descript
   do {
     const auto g = next(h, m), h_next = opposite(g, m);
     const bool next_lower = order.less(std::size_t(source(h_next, m)), iv);
+    (h_lower ? c.lower_neighbour : c.upper_neighbour) = std::uint32_t(source(h, m));
     ++c.rotation;
     if(is_border(h, m)) {
       if(c.on_border) c.several_borders = true;

@@ -61,7 +61,6 @@ public:
     collect_virtual_nodes();
     g.virtual_level.clear();
     for(const Key& k : keys_) g.virtual_level.push_back(k.first);
-    g.virtual_rows.assign(keys_.size(), {});
     link_virtual_nodes(g);
     end_crossed_edges(contours, g);
     end_edges_at_traced_saddles(contours, g);
@@ -126,20 +125,30 @@ private:
 
   void link_virtual_nodes(Sweep_graph& g) const
   {
+    std::vector<std::vector<std::uint32_t> > rows(keys_.size());
     for_each_edge_at_cut([&](vertex_descriptor a, vertex_descriptor b, std::size_t piece) {
       const std::uint32_t x = node(a, piece), y = node(b, piece);
       if(x == y) return;
-      if(x >= n_) g.virtual_rows[x - n_].push_back(y);
-      if(y >= n_) g.virtual_rows[y - n_].push_back(x);
+      if(x >= n_) rows[x - n_].push_back(y);
+      if(y >= n_) rows[y - n_].push_back(x);
     });
+    g.virtual_row.clear();
+    for(const auto& row : rows) g.virtual_row.push_back(g.add_row(row));
   }
 
-  // In the row of input vertex u, the neighbour `from` becomes `to`.
+  // In the row of input vertex u (made first if u has none), the neighbour `from` becomes `to`.
   void redirect(Sweep_graph& g, std::size_t u, std::size_t from, std::uint32_t to) const
   {
     const std::uint32_t r = rank_[u], old = rank_[from];
-    for(std::uint32_t k = g.rows.offset[r]; k != g.rows.offset[r + 1]; ++k)
-      if(g.rows.neighbour[k] == old) { g.rows.neighbour[k] = to; return; }
+    if(!g.has_row(r)) {
+      row_.clear();
+      for(auto h : halfedges_around_target(halfedge(vertex_descriptor(size_type(u)), input_), input_))
+        row_.push_back(rank_[std::size_t(source(h, input_))]);
+      g.give_row(r, g.add_row(row_));
+    }
+    const std::uint32_t row = g.below[r] & ~Sweep_graph::with_row;
+    for(std::uint32_t* x = g.row_begin(row); x != g.row_end(row); ++x)
+      if(*x == old) { *x = to; return; }
     throw Reeb_graph_error("internal error: a crossed edge is missing from the vertex adjacency");
   }
 
@@ -197,6 +206,7 @@ private:
   std::uint32_t n_ = 0;
   std::vector<Key> keys_;
   std::vector<std::pair<std::size_t, std::size_t> > crossed_edges_;
+  mutable std::vector<std::uint32_t> row_;
 };
 
 // The Reeb graph glued from the contour trees of the pieces: its nodes (input vertex indices,

@@ -9,7 +9,8 @@
 #ifndef CGAL_REEB_GRAPH_INTERNAL_JOIN_SPLIT_SWEEPS_H
 #define CGAL_REEB_GRAPH_INTERNAL_JOIN_SPLIT_SWEEPS_H
 
-#include <CGAL/Reeb_graph/internal/vertex_adjacency.h>
+#include <CGAL/Reeb_graph/internal/classify_critical_points.h>
+#include <CGAL/boost/graph/iterator.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -22,24 +23,41 @@ namespace Reeb_graph_internal {
 constexpr std::uint32_t no_node = std::uint32_t(-1);
 
 // The graph the sweeps run on. Nodes [0, n) are the input vertices numbered by rank in the vertex
-// order (`by_rank` gives their input indices), with their rows in `rows`; nodes n + i are virtual
-// nodes at the level of the vertex of rank `virtual_level[i]` (sorted), with rows
-// `virtual_rows[i]`. Absent nodes (vertices on no face, the saddles replaced by virtual nodes)
-// are not swept and are no one's neighbour. The link of a vertex that is not a saddle has one
-// run below it and one above (or none): all its swept neighbours are in one component, which the
-// first of them tells. Numbered by rank, a sweep reads the rows in memory order, and the
-// neighbours of a vertex, close to it in value, have ranks close to its own.
+// order (`by_rank` gives their input indices); nodes n + i are virtual nodes at the level of the
+// vertex of rank `virtual_level[i]` (sorted). Absent nodes (vertices on no face, the saddles
+// replaced by virtual nodes) are not swept and are no one's neighbour.
+// The link of a vertex that is not a saddle has one run below it and one above (or none): all
+// its swept neighbours are in one component, which one of them tells. So such a vertex only keeps
+// one neighbour below and one above (`below`, `above`); the others (saddles, vertices next to a
+// cut) and the virtual nodes have a row of all their neighbours. Numbered by rank, a sweep reads
+// these in memory order, and the neighbours of a vertex, close to it in value, have ranks close
+// to its own.
 struct Sweep_graph
 {
-  Vertex_adjacency rows;
-  const std::vector<std::uint32_t>* by_rank = nullptr;
-  std::vector<char> absent, saddle;   // by rank
-  std::vector<std::uint32_t> virtual_level;
-  std::vector<std::vector<std::uint32_t> > virtual_rows;
+  static constexpr std::uint32_t with_row = std::uint32_t(1) << 31;   // in `below` and `above`: a row number
 
-  std::uint32_t input_size() const { return std::uint32_t(rows.size()); }
-  std::size_t size() const { return rows.size() + virtual_level.size(); }
+  const std::vector<std::uint32_t>* by_rank = nullptr;
+  std::vector<std::uint32_t> below, above;   // by rank: a neighbour (rank), no_node, or with_row | row
+  std::vector<char> absent;                  // by rank
+  std::vector<std::uint32_t> virtual_level, virtual_row;
+  std::vector<std::uint32_t> row_start{0}, row_nodes;
+
+  std::uint32_t input_size() const { return std::uint32_t(below.size()); }
+  std::size_t size() const { return below.size() + virtual_level.size(); }
   std::uint32_t level(std::uint32_t v) const { return v < input_size() ? v : virtual_level[v - input_size()]; }
+  bool has_row(std::uint32_t r) const { return below[r] != no_node && (below[r] & with_row) != 0; }
+
+  // Appends a row; returns its number.
+  template <class Range>
+  std::uint32_t add_row(const Range& nodes)
+  {
+    row_nodes.insert(row_nodes.end(), nodes.begin(), nodes.end());
+    row_start.push_back(std::uint32_t(row_nodes.size()));
+    return std::uint32_t(row_start.size() - 2);
+  }
+  void give_row(std::uint32_t r, std::uint32_t row) { below[r] = above[r] = with_row | row; }
+  std::uint32_t* row_begin(std::uint32_t row) { return row_nodes.data() + row_start[row]; }
+  std::uint32_t* row_end(std::uint32_t row) { return row_nodes.data() + row_start[row + 1]; }
 
   // Calls f(v) for every present node in increasing (upward) or decreasing level; the virtual
   // nodes of one level come together, in the place of their (absent) vertex.
@@ -54,6 +72,35 @@ struct Sweep_graph
     }
   }
 };
+
+// The graph of the input vertices of `m`, numbered by rank (`rank` is the inverse of `by_rank`).
+template <class Mesh>
+void make_sweep_graph(const Mesh& m, const std::vector<Vertex_class>& classes,
+                      const std::vector<std::uint32_t>& by_rank, const std::vector<std::uint32_t>& rank, Sweep_graph& g)
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  const std::size_t n = by_rank.size();
+  g = Sweep_graph();
+  g.by_rank = &by_rank;
+  g.below.resize(n);
+  g.above.resize(n);
+  g.absent.resize(n);
+  auto rank_of = [&rank](std::uint32_t v) { return v == std::uint32_t(-1) ? no_node : rank[v]; };
+  std::vector<std::uint32_t> row;
+  for(std::size_t r = 0; r < n; ++r) {
+    const Vertex_class& c = classes[by_rank[r]];
+    g.absent[r] = c.isolated;
+    if(c.type != Critical_point_type::saddle) {
+      g.below[r] = rank_of(c.lower_neighbour);
+      g.above[r] = rank_of(c.upper_neighbour);
+      continue;
+    }
+    row.clear();
+    for(auto h : halfedges_around_target(halfedge(vertex_descriptor(typename Mesh::size_type(by_rank[r])), m), m))
+      row.push_back(rank[std::size_t(source(h, m))]);
+    g.give_row(std::uint32_t(r), g.add_row(row));
+  }
+}
 
 // The augmented merge tree of one sweep: every node but the last one of its component has a
 // parent, the node at which its component grows next (above it in the join tree, below it in
@@ -108,8 +155,7 @@ Merge_tree sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& vi
   t.child_xor.assign(g.size(), 0);
   sets.reset(g.size());
   auto find = [&sets](std::uint32_t x) { return sets.find(x); };
-  const std::uint32_t* offset = g.rows.offset.data();
-  const std::uint32_t* neighbour = g.rows.neighbour.data();
+  const std::uint32_t* one = (upward ? g.below : g.above).data();
   std::vector<std::uint32_t> roots;
   auto meet = [&](std::uint32_t u, std::uint32_t lv) {
     const std::uint32_t lu = u < n ? u : g.virtual_level[u - n];
@@ -120,13 +166,13 @@ Merge_tree sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& vi
   };
   g.for_each_in_order<upward>([&](std::uint32_t v) {
     roots.clear();
-    if(v < n && !g.saddle[v]) {
-      for(std::uint32_t k = offset[v], end = offset[v + 1]; k != end && roots.empty(); ++k) meet(neighbour[k], v);
-    } else if(v < n) {
-      for(std::uint32_t k = offset[v], end = offset[v + 1]; k != end; ++k) meet(neighbour[k], v);
+    const std::uint32_t x = v < n ? one[v] : Sweep_graph::with_row | g.virtual_row[v - n];
+    if(x == no_node) {
+    } else if(x & Sweep_graph::with_row) {
+      const std::uint32_t row = x & ~Sweep_graph::with_row, lv = g.level(v);
+      for(std::uint32_t k = g.row_start[row]; k != g.row_start[row + 1]; ++k) meet(g.row_nodes[k], lv);
     } else {
-      const std::uint32_t lv = g.virtual_level[v - n];
-      for(std::uint32_t u : g.virtual_rows[v - n]) meet(u, lv);
+      roots.push_back(sets.find(x));
     }
     visit.before_union(v, roots, find);
     sets.parent[v] = v;

@@ -55,29 +55,6 @@ Vertex_adjacency numbered_vertex_adjacency(const TriangleMesh& tm, const Number&
   return a;
 }
 
-// The adjacency with the vertices numbered by rank (`by_rank` and its inverse `rank`): the rows
-// by index first, which reads the mesh and writes the rows in memory order, then gathered row by
-// row in rank order. Scattering the edge ends straight into rows by rank would write all over
-// the rows for a function whose order is unrelated to the numbering of the mesh.
-template <class TriangleMesh>
-Vertex_adjacency ranked_vertex_adjacency(const TriangleMesh& tm, const std::vector<std::uint32_t>& by_rank,
-                                         const std::vector<std::uint32_t>& rank)
-{
-  const std::size_t n = by_rank.size();
-  const Vertex_adjacency by_index = numbered_vertex_adjacency(tm, [](auto v) { return static_cast<std::size_t>(v); }, n);
-  Vertex_adjacency a;
-  a.offset.resize(n + 1);
-  a.neighbour.resize(by_index.neighbour.size());
-  a.offset[0] = 0;
-  for(std::size_t r = 0; r < n; ++r) {
-    const std::uint32_t v = by_rank[r];
-    std::uint32_t k = a.offset[r];
-    for(std::uint32_t i = by_index.offset[v]; i != by_index.offset[v + 1]; ++i) a.neighbour[k++] = rank[by_index.neighbour[i]];
-    a.offset[r + 1] = k;
-  }
-  return a;
-}
-
 template <class TriangleMesh, class VertexIndexMap>
 Vertex_adjacency vertex_adjacency(const TriangleMesh& tm, VertexIndexMap vim, std::size_t n)
 {
