@@ -61,7 +61,10 @@ const char* const usage =
   "                    value or EPS% of the value range (the graph files get the simplified graph; the\n"
   "                    segmentation and picture of --out stay those of the full graph)\n"
   "  --prune EPS       before contouring, remove the minima and maxima of persistence < EPS (absolute or\n"
-  "                    EPS% of the value range) from the function: only the remaining saddles are contoured\n";
+  "                    EPS% of the value range) from the function: only the remaining saddles are contoured\n"
+  "  --contouring PATH auto | all | loop: trace every saddle (the paper's path), only the loop saddles (the\n"
+  "                    rest from join and split trees), or the cheaper of the two (default; all with --out,\n"
+  "                    whose segmentation cuts along every critical loop anyway)\n";
 
 struct Options
 {
@@ -72,7 +75,15 @@ struct Options
   std::string out;
   std::string persistence, prune;
   std::string frames;
+  std::string contouring = "auto";
 };
+
+CGAL::Reeb_graph_contouring contouring_of(const Options& o)
+{
+  if(o.contouring == "all" || (o.contouring == "auto" && !o.out.empty())) return CGAL::Reeb_graph_contouring::all_saddles;
+  if(o.contouring == "loop") return CGAL::Reeb_graph_contouring::loop_saddles;
+  return CGAL::Reeb_graph_contouring::automatic;
+}
 
 // --persistence / --prune EPS or EPS%: the number, and whether it is a percentage of the value range.
 double parse_threshold(const std::string& option, const std::string& spec, bool& percent)
@@ -103,6 +114,11 @@ Options parse(int argc, char** argv)
     else if(a == "--frames") o.frames = value();
     else if(a == "--persistence") { bool percent; o.persistence = value(); parse_threshold(a, o.persistence, percent); }
     else if(a == "--prune") { bool percent; o.prune = value(); parse_threshold(a, o.prune, percent); }
+    else if(a == "--contouring") {
+      o.contouring = value();
+      if(o.contouring != "auto" && o.contouring != "all" && o.contouring != "loop")
+        throw CGAL::Reeb_graph_error("--contouring needs auto, all or loop, not '" + o.contouring + "'");
+    }
     else if(a == "--help" || a == "-h") { std::cout << usage; std::exit(0); }
     else if(!a.empty() && a[0] == '-' && a != "-") throw CGAL::Reeb_graph_error("unknown option " + a);
     else { o.mesh = a; o.bundled = false; }
@@ -309,6 +325,7 @@ int run(const Options& o)
   const CGAL::Mesh_topology topology = CGAL::compute_mesh_topology(mesh);
   CGAL::Reeb_graph<Mesh> rg;
   Builder builder(mesh);
+  builder.set_contouring(contouring_of(o));
   if(!o.frames.empty()) return run_frames(o, mesh, report, builder, topology, file_id, log);
   builder(f, rg);
 
@@ -323,11 +340,19 @@ int run(const Options& o)
       << count[CGAL::Critical_point_type::maximum] << " maxima, " << count[CGAL::Critical_point_type::saddle]
       << " saddles (nodes)\n"
       << "reeb graph: " << num_vertices(rg) << " nodes, " << num_edges(rg) << " arcs, "
-      << CGAL::number_of_loops(rg) << " loops; " << builder.number_of_critical_contours()
-      << " critical contours crossing " << builder.critical_contour_length() << " edges\n"
-      << "time (ms): order " << 1e3 * t.order << ", classify " << 1e3 * t.classify << ", trace "
-      << 1e3 * t.trace << ", cut " << 1e3 * t.cut << ", patches " << 1e3 * t.patches << ", assemble "
-      << 1e3 * t.assemble << ", total " << 1e3 * t.total() << "\n";
+      << CGAL::number_of_loops(rg) << " loops\n"
+      << "contouring: "
+      << (builder.contouring_used() == CGAL::Reeb_graph_contouring::loop_saddles ? "loop saddles" : "all saddles")
+      << ", " << builder.number_of_traced_saddles() << " of " << builder.number_of_saddles() << " saddles traced, "
+      << builder.number_of_critical_contours() << " critical contours crossing " << builder.critical_contour_length()
+      << " edges\n"
+      << "time (ms): order " << 1e3 * t.order << ", classify " << 1e3 * t.classify;
+  if(builder.contouring_used() == CGAL::Reeb_graph_contouring::loop_saddles)
+    log << ", sort " << 1e3 * t.sort << ", sweeps " << 1e3 * t.sweeps;
+  log << ", trace " << 1e3 * t.trace << ", cut " << 1e3 * t.cut << ", patches " << 1e3 * t.patches;
+  if(builder.contouring_used() == CGAL::Reeb_graph_contouring::loop_saddles)
+    log << ", contour trees " << 1e3 * t.contour_tree;
+  log << ", assemble " << 1e3 * t.assemble << ", total " << 1e3 * t.total() << "\n";
   if(!o.persistence.empty()) simplify_by_persistence(o.persistence, rg, log);
   if(!o.json.empty())
     write_file(o.json, [&](std::ostream& os) { CGAL::write_reeb_graph_json(os, rg, topology, file_id); });

@@ -445,13 +445,13 @@ private:
     }
     lap(times_.sort);
     RGI::Sweep_graph g;
-    RGI::make_sweep_graph(base(), classes_, by_rank, rank, g);
+    RGI::make_sweep_graph(base(), order, classes_, by_rank, rank, g);
     std::vector<RGI::Saddle_sweep> at_saddle(saddles_by_value_.size());
     RGI::Sweep_sets sets;
     RGI::Merge_tree join = RGI::sweep_merge_tree<true>(g, sets,
-        RGI::Saddle_sweep_visitor<true, Cut_mesh, Order>(base(), order, classes_, by_rank, rank, has_border, at_saddle));
+        RGI::Saddle_sweep_visitor<true, Cut_mesh, Order>(base(), order, g, classes_, has_border, at_saddle));
     RGI::Merge_tree split = RGI::sweep_merge_tree<false>(g, sets,
-        RGI::Saddle_sweep_visitor<false, Cut_mesh, Order>(base(), order, classes_, by_rank, rank, has_border, at_saddle));
+        RGI::Saddle_sweep_visitor<false, Cut_mesh, Order>(base(), order, g, classes_, has_border, at_saddle));
     std::vector<std::size_t> traced;
     for(std::size_t i = 0; i < saddles_by_value_.size(); ++i)
       if(!RGI::is_settled(classes_[saddles_by_value_[i]], at_saddle[i])) traced.push_back(saddles_by_value_[i]);
@@ -497,36 +497,37 @@ private:
       Reeb_graph_internal::fill_reeb_graph_node(rg[add_vertex(rg)], v, input_vertex_[v], classes_[v],
                                                 typename Traits::FT(order.value(v)), point(v));
     loop_arc_ends_.clear();
-    std::vector<std::size_t> members;
     for(std::size_t i = 0; i < glued.arcs.size(); ++i) {
       const auto& a = glued.arcs[i];
       const auto e = add_edge(a.lower, a.upper, rg).first;
       rg[e].patch = i;
-      members.clear();
-      members.assign(glued.members.begin() + a.first, glued.members.begin() + a.last);
-      rg[e].embedding = arc_embedding(glued.nodes[a.lower], glued.nodes[a.upper], members, order);
+      rg[e].embedding = arc_embedding(glued.nodes[a.lower], glued.nodes[a.upper],
+                                      glued.members.data() + a.first, glued.members.data() + a.last, order);
       loop_arc_ends_.emplace_back(a.lower, a.upper);
     }
   }
 
   const Point_3& point(std::size_t v) const { return base().point(vertex_descriptor(typename Cut_mesh::size_type(v))); }
 
+  // `members`: the vertices of the arc, upward.
   template <class Order>
-  std::vector<Point_3> arc_embedding(std::size_t lower, std::size_t upper, const std::vector<std::size_t>& members,
-                                     const Order& order) const
+  std::vector<Point_3> arc_embedding(std::size_t lower, std::size_t upper, const std::uint32_t* members,
+                                     const std::uint32_t* members_end, const Order& order)
   {
     const int bins = 4;
-    std::vector<Point_3> poly{point(lower)}, bin;
+    std::vector<Point_3> poly;
+    poly.reserve(bins + 2);
+    poly.push_back(point(lower));
     const double f0 = CGAL::to_double(order.value(lower)), f1 = CGAL::to_double(order.value(upper));
     auto bin_of = [&](std::size_t v) {
       const double t = (CGAL::to_double(order.value(v)) - f0) / (f1 - f0);
       return t >= 0 ? (std::min)(int(t * bins), bins - 1) : 0;   // 0 for a NaN (f0 == f1) too
     };
-    for(std::size_t k = 0; k < members.size();) {
-      const int b = bin_of(members[k]);
-      bin.clear();
-      for(; k < members.size() && bin_of(members[k]) == b; ++k) bin.push_back(point(members[k]));
-      poly.push_back(traits_.construct_barycenter_object()(bin));
+    for(const std::uint32_t* k = members; k != members_end;) {
+      const int b = bin_of(*k);
+      bin_.clear();
+      for(; k != members_end && bin_of(*k) == b; ++k) bin_.push_back(point(*k));
+      poly.push_back(traits_.construct_barycenter_object()(bin_));
     }
     poly.push_back(point(upper));
     return poly;
@@ -631,6 +632,7 @@ private:
   std::vector<std::uint32_t> loop_arc_of_vertex_;
   std::vector<std::pair<std::size_t, std::size_t> > loop_arc_ends_;
   mutable std::function<void(Reeb_graph_builder&)> complete_all_saddles_;
+  std::vector<Point_3> bin_;   // the points of one bin of an arc embedding
   std::vector<std::size_t> saddles_by_value_;
 };
 

@@ -133,20 +133,20 @@ private:
       if(y >= n_) rows[y - n_].push_back(x);
     });
     g.virtual_row.clear();
-    for(const auto& row : rows) g.virtual_row.push_back(g.add_row(row));
+    for(const auto& row : rows) g.virtual_row.push_back(g.add_row(row, true));
   }
 
   // In the row of input vertex u (made first if u has none), the neighbour `from` becomes `to`.
   void redirect(Sweep_graph& g, std::size_t u, std::size_t from, std::uint32_t to) const
   {
     const std::uint32_t r = rank_[u], old = rank_[from];
-    if(!g.has_row(r)) {
+    if(!g.has_row(r) || !g.row_is_full[g.row_of(r)]) {
       row_.clear();
       for(auto h : halfedges_around_target(halfedge(vertex_descriptor(size_type(u)), input_), input_))
         row_.push_back(rank_[std::size_t(source(h, input_))]);
-      g.give_row(r, g.add_row(row_));
+      g.give_row(r, g.add_row(row_, true));
     }
-    const std::uint32_t row = g.below[r] & ~Sweep_graph::with_row;
+    const std::uint32_t row = g.row_of(r);
     for(std::uint32_t* x = g.row_begin(row); x != g.row_end(row); ++x)
       if(*x == old) { *x = to; return; }
     throw Reeb_graph_error("internal error: a crossed edge is missing from the vertex adjacency");

@@ -10,6 +10,7 @@
 #define CGAL_REEB_GRAPH_INTERNAL_JOIN_SPLIT_SWEEPS_H
 
 #include <CGAL/Reeb_graph/internal/classify_critical_points.h>
+#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
 #include <algorithm>
@@ -41,6 +42,7 @@ struct Sweep_graph
   std::vector<char> absent;                  // by rank
   std::vector<std::uint32_t> virtual_level, virtual_row;
   std::vector<std::uint32_t> row_start{0}, row_nodes;
+  std::vector<char> row_is_full;   // all the neighbours (else one per sector of a saddle)
 
   std::uint32_t input_size() const { return std::uint32_t(below.size()); }
   std::size_t size() const { return below.size() + virtual_level.size(); }
@@ -49,12 +51,14 @@ struct Sweep_graph
 
   // Appends a row; returns its number.
   template <class Range>
-  std::uint32_t add_row(const Range& nodes)
+  std::uint32_t add_row(const Range& nodes, bool full = false)
   {
     row_nodes.insert(row_nodes.end(), nodes.begin(), nodes.end());
     row_start.push_back(std::uint32_t(row_nodes.size()));
+    row_is_full.push_back(full);
     return std::uint32_t(row_start.size() - 2);
   }
+  std::uint32_t row_of(std::uint32_t r) const { return below[r] & ~with_row; }
   void give_row(std::uint32_t r, std::uint32_t row) { below[r] = above[r] = with_row | row; }
   std::uint32_t* row_begin(std::uint32_t row) { return row_nodes.data() + row_start[row]; }
   std::uint32_t* row_end(std::uint32_t row) { return row_nodes.data() + row_start[row + 1]; }
@@ -73,9 +77,32 @@ struct Sweep_graph
   }
 };
 
-// The graph of the input vertices of `m`, numbered by rank (`rank` is the inverse of `by_rank`).
-template <class Mesh>
-void make_sweep_graph(const Mesh& m, const std::vector<Vertex_class>& classes,
+// The sectors of `v`, the maximal runs of its link on one side of its level, in rotation order:
+// one link vertex of each. A border vertex's link is a path, from the link vertex after the
+// border to the one before it; a closed link starts at a change of side.
+template <class Mesh, class Order>
+void saddle_sectors(typename boost::graph_traits<Mesh>::vertex_descriptor v, const Mesh& m,
+                    const Order& order, std::vector<std::size_t>& link, std::vector<std::size_t>& sectors)
+{
+  const std::size_t iv = v;
+  const auto last = last_incoming_halfedge(v, m);
+  link.clear();
+  for(auto h : halfedges_around_target(last, m)) link.push_back(source(h, m));
+  const std::size_t k = link.size();
+  auto lower = [&](std::size_t i) { return order.less(link[i % k], iv); };
+  std::size_t start = 1 % k;   // after the border halfedge, which comes first
+  if(!is_border(last, m))
+    for(start = 0; start < k && lower(start) == lower(start + k - 1); ++start) {}
+  sectors.clear();
+  for(std::size_t i = start; i < start + k; ++i)
+    if(sectors.empty() || lower(i) != lower(i - 1)) sectors.push_back(link[i % k]);
+}
+
+// The graph of the input vertices of `m`, numbered by rank (`rank` is the inverse of `by_rank`):
+// a saddle's row holds one vertex of each of its sectors (which are all its swept neighbours
+// need), in rotation order.
+template <class Mesh, class Order>
+void make_sweep_graph(const Mesh& m, const Order& order, const std::vector<Vertex_class>& classes,
                       const std::vector<std::uint32_t>& by_rank, const std::vector<std::uint32_t>& rank, Sweep_graph& g)
 {
   typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
@@ -86,19 +113,22 @@ void make_sweep_graph(const Mesh& m, const std::vector<Vertex_class>& classes,
   g.above.resize(n);
   g.absent.resize(n);
   auto rank_of = [&rank](std::uint32_t v) { return v == std::uint32_t(-1) ? no_node : rank[v]; };
+  std::vector<std::size_t> link, sectors;
   std::vector<std::uint32_t> row;
-  for(std::size_t r = 0; r < n; ++r) {
-    const Vertex_class& c = classes[by_rank[r]];
+  // By index: the classes and the mesh are read in memory order.
+  for(std::size_t v = 0; v < n; ++v) {
+    const Vertex_class& c = classes[v];
+    const std::uint32_t r = rank[v];
     g.absent[r] = c.isolated;
-    if(c.type != Critical_point_type::saddle) {
+    if(c.type != Critical_point_type::saddle || c.isolated) {
       g.below[r] = rank_of(c.lower_neighbour);
       g.above[r] = rank_of(c.upper_neighbour);
       continue;
     }
+    saddle_sectors(vertex_descriptor(typename Mesh::size_type(v)), m, order, link, sectors);
     row.clear();
-    for(auto h : halfedges_around_target(halfedge(vertex_descriptor(typename Mesh::size_type(by_rank[r])), m), m))
-      row.push_back(rank[std::size_t(source(h, m))]);
-    g.give_row(std::uint32_t(r), g.add_row(row));
+    for(std::size_t u : sectors) row.push_back(rank[u]);
+    g.give_row(r, g.add_row(row));
   }
 }
 
@@ -115,7 +145,7 @@ struct Merge_tree
 struct No_sweep_visitor
 {
   template <class Find>
-  void before_union(std::uint32_t, const std::vector<std::uint32_t>&, const Find&) {}
+  void before_union(std::uint32_t, const std::uint32_t*, std::size_t, const Find&) {}
   void after_union(std::uint32_t, std::uint32_t) {}
 };
 
@@ -141,10 +171,10 @@ struct Sweep_sets
   }
 };
 
-// Sweeps `g` upward (join tree) or downward (split tree). At each node v, `roots` are the
-// distinct components of its swept neighbours, whose tops become its children; they join v.
-// The visitor is told before (`roots`, and `find` for any swept node) and after (the root of
-// the joined component).
+// Sweeps `g` upward (join tree) or downward (split tree). At each node v, the roots of the
+// distinct components of its swept neighbours are found; their tops become its children and
+// they join v. The visitor is told before (the roots, and `find` for any swept node) and after
+// (the root of the joined component). Most nodes meet one component, through one neighbour.
 template <bool upward, class Visitor>
 Merge_tree sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& visit)
 {
@@ -165,16 +195,24 @@ Merge_tree sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& vi
     roots.push_back(r);
   };
   g.for_each_in_order<upward>([&](std::uint32_t v) {
-    roots.clear();
     const std::uint32_t x = v < n ? one[v] : Sweep_graph::with_row | g.virtual_row[v - n];
-    if(x == no_node) {
-    } else if(x & Sweep_graph::with_row) {
+    if(x != no_node && !(x & Sweep_graph::with_row)) {   // v joins the component of x
+      const std::uint32_t r = sets.find(x), top = sets.top[r];
+      visit.before_union(v, &r, 1, find);
+      t.parent[top] = v;
+      t.child_xor[v] = top;
+      t.children[v] = 1;
+      sets.parent[v] = r;
+      sets.top[r] = v;
+      visit.after_union(v, r);
+      return;
+    }
+    roots.clear();
+    if(x != no_node) {
       const std::uint32_t row = x & ~Sweep_graph::with_row, lv = g.level(v);
       for(std::uint32_t k = g.row_start[row]; k != g.row_start[row + 1]; ++k) meet(g.row_nodes[k], lv);
-    } else {
-      roots.push_back(sets.find(x));
     }
-    visit.before_union(v, roots, find);
+    visit.before_union(v, roots.data(), roots.size(), find);
     sets.parent[v] = v;
     std::uint32_t root = v;
     for(std::uint32_t r : roots) {

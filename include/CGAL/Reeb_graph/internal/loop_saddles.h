@@ -35,31 +35,6 @@
 namespace CGAL {
 namespace Reeb_graph_internal {
 
-// A maximal run of the link of a saddle on one side of its level: one of its link vertices.
-struct Sector { std::size_t vertex; bool lower; };
-
-// The sectors of `v` in rotation order. A border vertex's link is a path, from the link vertex
-// after the border to the one before it; a closed link starts at a change of side.
-template <class Mesh, class Order>
-void saddle_sectors(typename boost::graph_traits<Mesh>::vertex_descriptor v, const Mesh& m,
-                    const Order& order, std::vector<Sector>& link, std::vector<Sector>& sectors)
-{
-  const std::size_t iv = v;
-  link.clear();
-  for(auto h : halfedges_around_target(last_incoming_halfedge(v, m), m)) {
-    const std::size_t u = source(h, m);
-    link.push_back({u, order.less(u, iv)});
-  }
-  std::size_t start = 1 % link.size();   // after the border halfedge, which comes first
-  if(!is_border(last_incoming_halfedge(v, m), m))
-    for(start = 0; start < link.size() && link[start].lower == link[(start + link.size() - 1) % link.size()].lower; ++start) {}
-  sectors.clear();
-  for(std::size_t i = 0; i < link.size(); ++i) {
-    const Sector& x = link[(start + i) % link.size()];
-    if(sectors.empty() || sectors.back().lower != x.lower) sectors.push_back(x);
-  }
-}
-
 // What the two sweeps saw at one saddle: per side (0 below, 1 above) its sectors and the
 // components they meet, and which sectors (bit = rotation index) meet a component holding a
 // border edge across the level of the saddle.
@@ -97,28 +72,27 @@ class Saddle_sweep_visitor
   typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
 
 public:
-  Saddle_sweep_visitor(const Mesh& m, const Order& order, const std::vector<Vertex_class>& classes,
-                       const std::vector<std::uint32_t>& by_rank, const std::vector<std::uint32_t>& rank,
+  Saddle_sweep_visitor(const Mesh& m, const Order& order, const Sweep_graph& g, const std::vector<Vertex_class>& classes,
                        bool has_border, std::vector<Saddle_sweep>& out)
-    : m_(m), order_(order), by_rank_(by_rank), rank_(rank), has_border_(has_border), out_(out),
+    : m_(m), order_(order), g_(g), by_rank_(*g.by_rank), has_border_(has_border), out_(out),
       next_(upward ? 0 : out.size())
   {
-    if(has_border) across_.assign(by_rank.size(), 0);
-    kind_.assign(by_rank.size(), 0);   // what each vertex needs, by rank: read in sweep order
-    for(std::size_t r = 0; r < by_rank.size(); ++r) {
-      const Vertex_class& c = classes[by_rank[r]];
+    if(has_border) across_.assign(by_rank_.size(), 0);
+    kind_.assign(by_rank_.size(), 0);   // what each vertex needs, by rank: read in sweep order
+    for(std::size_t r = 0; r < by_rank_.size(); ++r) {
+      const Vertex_class& c = classes[by_rank_[r]];
       kind_[r] = (c.type == Critical_point_type::saddle && !c.isolated ? saddle : 0) | (c.on_border ? border : 0);
     }
   }
 
   template <class Find>
-  void before_union(std::uint32_t v, const std::vector<std::uint32_t>& roots, const Find& find)
+  void before_union(std::uint32_t v, const std::uint32_t* roots, std::size_t count, const Find& find)
   {
     const unsigned char kind = kind_[v];
-    if(kind & saddle) record(by_rank_[v], find, out_[upward ? next_++ : --next_]);
+    if(kind & saddle) record(v, find, out_[upward ? next_++ : --next_]);
     if(!has_border_) return;
     across_here_ = 0;
-    for(std::uint32_t r : roots) across_here_ += across_[r];
+    for(std::size_t i = 0; i < count; ++i) across_here_ += across_[roots[i]];
     if(kind & border) {
       const std::size_t iv = by_rank_[v];
       for(auto h : halfedges_around_target(halfedge(vertex_descriptor(typename Mesh::size_type(iv)), m_), m_))
@@ -132,16 +106,18 @@ public:
 private:
   bool is_swept(std::size_t u, std::size_t v) const { return order_.less(u, v) == upward; }
 
+  // The row of saddle v holds one vertex per sector, in rotation order.
   template <class Find>
-  void record(std::size_t iv, const Find& find, Saddle_sweep& s)
+  void record(std::uint32_t v, const Find& find, Saddle_sweep& s)
   {
-    saddle_sectors(vertex_descriptor(typename Mesh::size_type(iv)), m_, order_, link_, sectors_);
+    const std::uint32_t row = g_.row_of(v);
     const int side = upward ? 0 : 1;
     roots_.clear();
-    for(std::size_t i = 0; i < sectors_.size(); ++i) {
-      if(sectors_[i].lower != upward) continue;
+    for(std::uint32_t i = 0; i < g_.row_start[row + 1] - g_.row_start[row]; ++i) {
+      const std::uint32_t u = g_.row_nodes[g_.row_start[row] + i];
+      if((u < v) != upward) continue;
       ++s.sectors[side];
-      const std::uint32_t r = find(rank_[sectors_[i].vertex]);
+      const std::uint32_t r = find(u);
       if(std::find(roots_.begin(), roots_.end(), r) == roots_.end()) roots_.push_back(r);
       if(has_border_ && across_[r] > 0) s.border_sides |= i < 64 ? std::uint64_t(1) << i : ~std::uint64_t(0);
     }
@@ -150,8 +126,8 @@ private:
 
   const Mesh& m_;
   const Order& order_;
+  const Sweep_graph& g_;
   const std::vector<std::uint32_t>& by_rank_;
-  const std::vector<std::uint32_t>& rank_;
   const bool has_border_;
   std::vector<Saddle_sweep>& out_;
   std::size_t next_;
@@ -159,7 +135,6 @@ private:
   std::vector<unsigned char> kind_;
   std::vector<std::int32_t> across_;   // per root
   std::int32_t across_here_ = 0;
-  std::vector<Sector> link_, sectors_;
   std::vector<std::uint32_t> roots_;
 };
 
