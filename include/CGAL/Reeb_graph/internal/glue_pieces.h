@@ -65,7 +65,7 @@ public:
     end_crossed_edges(contours, g);
     end_edges_at_traced_saddles(contours, g);
     for(std::size_t v = 0; v < traced_.size(); ++v)
-      if(traced_[v]) g.absent[rank_[v]] = 1;
+      if(traced_[v]) g.links[rank_[v]] = {Sweep_graph::absent_node, Sweep_graph::absent_node};
   }
 
 private:

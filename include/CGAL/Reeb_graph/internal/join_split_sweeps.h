@@ -35,19 +35,25 @@ constexpr std::uint32_t no_node = std::uint32_t(-1);
 // to its own.
 struct Sweep_graph
 {
-  static constexpr std::uint32_t with_row = std::uint32_t(1) << 31;   // in `below` and `above`: a row number
+  static constexpr std::uint32_t with_row = std::uint32_t(1) << 31;   // in `Links`: a row number
+  static constexpr std::uint32_t absent_node = no_node - 1;
+
+  // A neighbour below and one above (ranks, or no_node), or both with_row | the row, or both
+  // absent_node: one place to read per node and sweep.
+  struct Links { std::uint32_t below, above; };
 
   const std::vector<std::uint32_t>* by_rank = nullptr;
-  std::vector<std::uint32_t> below, above;   // by rank: a neighbour (rank), no_node, or with_row | row
-  std::vector<char> absent;                  // by rank
+  std::vector<Links> links;   // by rank
   std::vector<std::uint32_t> virtual_level, virtual_row;
   std::vector<std::uint32_t> row_start{0}, row_nodes;
   std::vector<char> row_is_full;   // all the neighbours (else one per sector of a saddle)
 
-  std::uint32_t input_size() const { return std::uint32_t(below.size()); }
-  std::size_t size() const { return below.size() + virtual_level.size(); }
+  std::uint32_t input_size() const { return std::uint32_t(links.size()); }
+  std::size_t size() const { return links.size() + virtual_level.size(); }
   std::uint32_t level(std::uint32_t v) const { return v < input_size() ? v : virtual_level[v - input_size()]; }
-  bool has_row(std::uint32_t r) const { return below[r] != no_node && (below[r] & with_row) != 0; }
+  static bool is_row(std::uint32_t x) { return x < absent_node && (x & with_row) != 0; }
+  bool has_row(std::uint32_t r) const { return is_row(links[r].below); }
+  bool is_absent(std::uint32_t r) const { return links[r].below == absent_node; }
 
   // Appends a row; returns its number.
   template <class Range>
@@ -58,8 +64,8 @@ struct Sweep_graph
     row_is_full.push_back(full);
     return std::uint32_t(row_start.size() - 2);
   }
-  std::uint32_t row_of(std::uint32_t r) const { return below[r] & ~with_row; }
-  void give_row(std::uint32_t r, std::uint32_t row) { below[r] = above[r] = with_row | row; }
+  std::uint32_t row_of(std::uint32_t r) const { return links[r].below & ~with_row; }
+  void give_row(std::uint32_t r, std::uint32_t row) { links[r].below = links[r].above = with_row | row; }
   std::uint32_t* row_begin(std::uint32_t row) { return row_nodes.data() + row_start[row]; }
   std::uint32_t* row_end(std::uint32_t row) { return row_nodes.data() + row_start[row + 1]; }
 
@@ -72,7 +78,7 @@ struct Sweep_graph
     for(std::uint32_t step = 0, k = 0; step < n; ++step) {
       const std::uint32_t r = upward ? step : n - 1 - step;
       for(; k < nv && virtual_level[upward ? k : nv - 1 - k] == r; ++k) f(n + (upward ? k : nv - 1 - k));
-      if(!absent[r]) f(r);
+      if(!is_absent(r)) f(r);
     }
   }
 };
@@ -109,9 +115,7 @@ void make_sweep_graph(const Mesh& m, const Order& order, const std::vector<Verte
   const std::size_t n = by_rank.size();
   g = Sweep_graph();
   g.by_rank = &by_rank;
-  g.below.resize(n);
-  g.above.resize(n);
-  g.absent.resize(n);
+  g.links.resize(n);
   auto rank_of = [&rank](std::uint32_t v) { return v == std::uint32_t(-1) ? no_node : rank[v]; };
   std::vector<std::size_t> link, sectors;
   std::vector<std::uint32_t> row;
@@ -119,10 +123,12 @@ void make_sweep_graph(const Mesh& m, const Order& order, const std::vector<Verte
   for(std::size_t v = 0; v < n; ++v) {
     const Vertex_class& c = classes[v];
     const std::uint32_t r = rank[v];
-    g.absent[r] = c.isolated;
-    if(c.type != Critical_point_type::saddle || c.isolated) {
-      g.below[r] = rank_of(c.lower_neighbour);
-      g.above[r] = rank_of(c.upper_neighbour);
+    if(c.isolated) {
+      g.links[r] = {Sweep_graph::absent_node, Sweep_graph::absent_node};
+      continue;
+    }
+    if(c.type != Critical_point_type::saddle) {
+      g.links[r] = {rank_of(c.lower_neighbour), rank_of(c.upper_neighbour)};
       continue;
     }
     saddle_sectors(vertex_descriptor(typename Mesh::size_type(v)), m, order, link, sectors);
@@ -138,7 +144,10 @@ void make_sweep_graph(const Mesh& m, const Order& order, const std::vector<Verte
 // one: all that the merge of the two trees needs.
 struct Merge_tree
 {
-  std::vector<std::uint32_t> parent, children, child_xor;
+  struct Node { std::uint32_t parent, children, child_xor; };
+  std::vector<Node> nodes;
+  Node& operator[](std::uint32_t v) { return nodes[v]; }
+  std::uint32_t parent(std::uint32_t v) const { return nodes[v].parent; }
 };
 
 // A sweep that only builds the tree.
@@ -180,12 +189,10 @@ Merge_tree sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& vi
 {
   const std::uint32_t n = g.input_size();
   Merge_tree t;
-  t.parent.assign(g.size(), no_node);
-  t.children.assign(g.size(), 0);
-  t.child_xor.assign(g.size(), 0);
+  t.nodes.assign(g.size(), {no_node, 0, 0});
   sets.reset(g.size());
   auto find = [&sets](std::uint32_t x) { return sets.find(x); };
-  const std::uint32_t* one = (upward ? g.below : g.above).data();
+  const Sweep_graph::Links* links = g.links.data();
   std::vector<std::uint32_t> roots;
   auto meet = [&](std::uint32_t u, std::uint32_t lv) {
     const std::uint32_t lu = u < n ? u : g.virtual_level[u - n];
@@ -195,13 +202,13 @@ Merge_tree sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& vi
     roots.push_back(r);
   };
   g.for_each_in_order<upward>([&](std::uint32_t v) {
-    const std::uint32_t x = v < n ? one[v] : Sweep_graph::with_row | g.virtual_row[v - n];
+    const std::uint32_t x = v < n ? (upward ? links[v].below : links[v].above) : Sweep_graph::with_row | g.virtual_row[v - n];
     if(x != no_node && !(x & Sweep_graph::with_row)) {   // v joins the component of x
       const std::uint32_t r = sets.find(x), top = sets.top[r];
       visit.before_union(v, &r, 1, find);
-      t.parent[top] = v;
-      t.child_xor[v] = top;
-      t.children[v] = 1;
+      t[top].parent = v;
+      t[v].child_xor = top;
+      t[v].children = 1;
       sets.parent[v] = r;
       sets.top[r] = v;
       visit.after_union(v, r);
@@ -217,11 +224,11 @@ Merge_tree sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& vi
     std::uint32_t root = v;
     for(std::uint32_t r : roots) {
       const std::uint32_t top = sets.top[r];
-      t.parent[top] = v;
-      t.child_xor[v] ^= top;
+      t[top].parent = v;
+      t[v].child_xor ^= top;
       root = sets.unite(root, r);
     }
-    t.children[v] = std::uint32_t(roots.size());
+    t[v].children = std::uint32_t(roots.size());
     sets.top[root] = v;
     visit.after_union(v, root);
   });
