@@ -8,7 +8,15 @@ option(REEB_GRAPH_BENCHMARK_WITH_VTK "Compare with VTK's vtkReebGraph when VTK i
 set(REEB_GRAPH_BENCHMARK_LIBRARY_INCLUDE "" CACHE PATH
     "Benchmark the package headers in this folder (e.g. a snapshot of a commit) instead of include/")
 
-add_executable(reeb_graph_benchmark reeb_graph_benchmark.cpp)
+# One file per section of table.md around a shared harness (options, forked children, meshes,
+# scalar values, output); the builder is instantiated in harness/graph_job.cpp.
+add_executable(reeb_graph_benchmark
+  main.cpp
+  graph_series.cpp scaling.cpp peers.cpp pruning.cpp parallel.cpp
+  functions.cpp frames.cpp profile.cpp
+  harness/options.cpp harness/measurement.cpp harness/child_process.cpp harness/format.cpp
+  harness/raw_csv.cpp harness/meshes.cpp harness/scalar_values.cpp harness/graph_job.cpp harness/svg.cpp)
+target_include_directories(reeb_graph_benchmark PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(reeb_graph_benchmark PRIVATE Reeb_graph)
 if(REEB_GRAPH_BENCHMARK_LIBRARY_INCLUDE)
   # Searched before the interface include folder of the Reeb_graph target.

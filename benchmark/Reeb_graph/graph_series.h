@@ -1,0 +1,68 @@
+// Copyright (c) 2026 The Reeb_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The section "graph": the meshes (torus series, s-series, Loop series, shared real meshes)
+// and functions (smooth height, noisy height) on which our graph is measured (scaling.cpp)
+// next to the peers (peers.cpp), the noisy f pruned first (pruning.cpp) and the parallel
+// builder (parallel.cpp). One Graph_case per mesh and function carries all their medians.
+
+#ifndef REEB_GRAPH_BENCHMARK_GRAPH_SERIES_H
+#define REEB_GRAPH_BENCHMARK_GRAPH_SERIES_H
+
+#include "harness/context.h"
+
+#include <cmath>
+#include <map>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace bench {
+
+struct Graph_case : Case_id
+{
+  // ours
+  std::string ours_status = "not run", ours_message;
+  int ours_runs = 0;
+  std::map<std::string, double> ours;        // medians: setup, order, ..., seconds, peak_kb
+  std::map<std::string, std::string> ours_info; // nodes, arcs, contours, L, cut_vertices, loops
+  std::size_t predicted_L = 0;
+  bool predicted_capped = false;
+  // peers
+  std::string cc_status = "not run";
+  double cc = std::nan(""), cc_cpu = std::nan(""), cc_peak_kb = std::nan("");
+  int cc_runs = 0;
+  std::string incr_status = "not run";
+  double incr_cc = std::nan(""), incr_total = std::nan("");
+  bool incr_extrapolated = false;
+  std::size_t incr_calls_done = 0, incr_calls = 0;
+  std::string vtk_status = "not run", vtk_message;
+  double vtk = std::nan(""), vtk_cpu = std::nan(""), vtk_peak_kb = std::nan(""), vtk_budget = 0;
+  int vtk_runs = 0;
+  std::size_t vtk_nodes = 0, vtk_arcs = 0;
+  std::string agreement;
+  // noisy f pruned before contouring
+  std::string pruned_status = "not run", pruned_message;
+  double pruned_eps = std::nan(""), pruned_eps_edges = std::nan("");   // absolute, in mean edge lengths
+  std::map<std::string, double> pruned;          // medians: prune, graph, seconds, cpu, peak_kb
+  std::map<std::string, std::string> pruned_info; // removed, passes, nodes, arcs, loops
+  // ours with Parallel_if_available_tag (smooth f, built with TBB)
+  std::string par_status = "not run", par_agreement;
+  double par = std::nan(""), par_cpu = std::nan("");
+};
+
+// Our graph's node and arc vertex ids (graph_job.h), to compare it with another graph.
+struct Graph_signature { std::string nodes, arcs; };
+
+// Runs the section; appends one Graph_case per mesh and function.
+void run_graph_series(Context& ctx, std::vector<Graph_case>& cases);
+
+// The targets table, then one table per series (table.md).
+void write_graph_sections(std::ostream& out, const std::vector<Graph_case>& rs, const Options& opt);
+
+// The smooth f's case of the same mesh as c.
+const Graph_case* smooth_of(const std::vector<Graph_case>& rs, const Graph_case& c);
+
+} // namespace bench
+
+#endif

@@ -1,0 +1,85 @@
+// Copyright (c) 2026 The Reeb_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#include "graph_job.h"
+
+#include "measurement.h"
+
+#include <CGAL/Reeb_graph.h>
+
+#include <algorithm>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+namespace bench {
+
+std::string signature_nodes(const Graph& rg)
+{
+  std::vector<long long> ids;
+  for(auto v : CGAL::make_range(vertices(rg))) ids.push_back((long long)rg[v].vertex_index);
+  std::sort(ids.begin(), ids.end());
+  std::ostringstream os;
+  for(long long x : ids) os << x << ' ';
+  return os.str();
+}
+
+std::string signature_arcs(const Graph& rg)
+{
+  std::vector<std::pair<long long, long long> > arcs;
+  for(auto e : CGAL::make_range(edges(rg))) {
+    long long a = (long long)rg[source(e, rg)].vertex_index, b = (long long)rg[target(e, rg)].vertex_index;
+    arcs.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  std::sort(arcs.begin(), arcs.end());
+  std::ostringstream os;
+  for(auto& p : arcs) os << p.first << ' ' << p.second << ' ';
+  return os.str();
+}
+
+template <class ConcurrencyTag>
+void job_ours(const Mesh& mesh, Scalar_map f, bool signature, Kv& kv, bool whole_cut_size)
+{
+  const long base = memory_baseline_kb();
+  const long faults0 = minor_page_faults();
+  const double c0 = cpu_seconds();
+  const double t0 = now_seconds();
+  CGAL::Reeb_graph_builder<Mesh, CGAL::Default, ConcurrencyTag> builder(mesh);
+  const double t1 = now_seconds();
+  Graph rg;
+  builder(f, rg);
+  const double t2 = now_seconds();
+  kv.put_double("cpu", cpu_seconds() - c0);
+  kv.put("page_faults", minor_page_faults() - faults0);
+  kv.put("peak_kb", memory_peak_above_kb(base));
+  const auto& st = builder.step_times();
+  kv.put_double("setup", t1 - t0);
+  kv.put_double("order", st.order);
+  kv.put_double("classify", st.classify);
+  kv.put_double("trace", st.trace);
+  kv.put_double("cut", st.cut);
+  kv.put_double("patches", st.patches);
+  kv.put_double("assemble", st.assemble);
+  kv.put_double("seconds", t2 - t0);
+  kv.put("nodes", num_vertices(rg));
+  kv.put("arcs", num_edges(rg));
+  kv.put("loops", CGAL::number_of_loops(rg));
+  std::size_t saddle_nodes = 0;
+  for(auto v : CGAL::make_range(vertices(rg))) saddle_nodes += rg[v].type == CGAL::Critical_point_type::saddle;
+  kv.put("saddle_nodes", saddle_nodes);
+  kv.put("contours", builder.number_of_critical_contours());
+  kv.put("L", builder.critical_contour_length());
+  if(whole_cut_size) {   // made on demand: after the timing
+    kv.put("cut_vertices", num_vertices(builder.cut_mesh()));
+    kv.put("cut_faces", num_faces(builder.cut_mesh()));
+  }
+  if(signature) {
+    kv.put("sig_nodes", signature_nodes(rg));
+    kv.put("sig_arcs", signature_arcs(rg));
+  }
+}
+
+template void job_ours<CGAL::Sequential_tag>(const Mesh&, Scalar_map, bool, Kv&, bool);
+template void job_ours<CGAL::Parallel_if_available_tag>(const Mesh&, Scalar_map, bool, Kv&, bool);
+
+} // namespace bench
