@@ -1,5 +1,5 @@
 # Benchmark of compute_reeb_graph (never part of the tests): scaling in n and in s, peak
-# memory, and side-by-side peers (VTK's vtkReebGraph when Debian's libvtk9-dev is present,
+# memory, the two graph paths, and side-by-side peers (VTK's vtkReebGraph when Debian's libvtk9-dev is present,
 # PMP::connected_components as the yardstick, the paper's incremental shell counting).
 # Enabled by -DREEB_GRAPH_BUILD_BENCHMARK=ON; run it with benchmark/Reeb_graph/run_benchmark.sh.
 
@@ -12,7 +12,7 @@ set(REEB_GRAPH_BENCHMARK_LIBRARY_INCLUDE "" CACHE PATH
 # scalar values, output); the builder is instantiated in harness/graph_job.cpp.
 add_executable(reeb_graph_benchmark
   main.cpp
-  graph_series.cpp scaling.cpp peers.cpp pruning.cpp parallel.cpp
+  graph_series.cpp scaling.cpp paths.cpp peers.cpp pruning.cpp parallel.cpp
   functions.cpp frames.cpp profile.cpp
   harness/options.cpp harness/measurement.cpp harness/child_process.cpp harness/format.cpp
   harness/raw_csv.cpp harness/meshes.cpp harness/scalar_values.cpp harness/graph_job.cpp harness/svg.cpp)

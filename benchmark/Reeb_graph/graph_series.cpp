@@ -8,6 +8,7 @@
 #include "harness/meshes.h"
 #include "harness/scalar_values.h"
 #include "parallel.h"
+#include "paths.h"
 #include "peers.h"
 #include "pruning.h"
 #include "scaling.h"
@@ -47,8 +48,10 @@ std::vector<std::string> real_mesh_files(const Options& o)
   return files;
 }
 
-// Every function of `functions` on `mesh`: the cases of ours, pruned (noisy f), parallel
-// (smooth f), incremental and VTK, after one connected_components yardstick per mesh.
+// Every function of `functions` on `mesh`: the cases of ours, the two paths, pruned (noisy f),
+// parallel (smooth f), incremental (when the predicted length of all the critical contours is
+// within the budget: it needs their cut) and VTK, after one connected_components yardstick per
+// mesh.
 void run_mesh(Context& ctx, Vtk_runs& vtk, std::vector<Graph_case>& cases, const std::string& series,
               const std::string& name, Mesh& mesh,
               const std::vector<Function_spec>& functions = {{"smooth", 0}, {"noisy", 0.1}}, bool run_vtk = true)
@@ -80,12 +83,13 @@ void run_mesh(Context& ctx, Vtk_runs& vtk, std::vector<Graph_case>& cases, const
     c.predicted_L = est.L; c.predicted_capped = est.capped;
 
     Graph_signature signature;
-    run_ours(ctx, mesh, f, repeats, max_L, c, signature);
+    run_ours(ctx, mesh, f, repeats, c, signature);
+    if(in_paths_section(c)) run_paths(ctx, mesh, f, repeats, max_L, c);
     if(spec.saddle_ratio > 0) run_pruned(ctx, mesh, f, repeats, c);
 #ifdef CGAL_LINKED_WITH_TBB
     else if(c.ours_status == "ok") run_parallel(ctx, mesh, f, repeats, signature, c);
 #endif
-    if(c.ours_status == "ok") run_incremental(ctx, mesh, f, c);
+    if(c.ours_status == "ok" && !c.predicted_capped) run_incremental(ctx, mesh, f, c);
     if(opt.vtk && run_vtk) vtk.run(ctx, mesh, values, repeats, signature, c);
 
     std::cout << " | " << spec.label << ": s=" << c.s << " L=" << c.predicted_L << (est.capped ? "+" : "")
@@ -159,10 +163,12 @@ void write_graph_sections(std::ostream& out, const std::vector<Graph_case>& rs, 
 {
   out << "## Targets\n\n| target | measured (wall-clock medians; CPU-time medians) | verdict |\n|---|---|---|\n";
   write_scaling_targets(out, rs);
+  write_paths_targets(out, rs);
   write_pruning_target(out, rs);
   write_peer_targets(out, rs);
   write_scaling_slopes(out, rs);
   write_series_tables(out, rs, opt);
+  write_paths_section(out, rs);
 }
 
 } // namespace bench

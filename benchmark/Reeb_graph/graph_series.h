@@ -3,8 +3,9 @@
 //
 // The section "graph": the meshes (torus series, s-series, Loop series, shared real meshes)
 // and functions (smooth height, noisy height) on which our graph is measured (scaling.cpp)
-// next to the peers (peers.cpp), the noisy f pruned first (pruning.cpp) and the parallel
-// builder (parallel.cpp). One Graph_case per mesh and function carries all their medians.
+// next to the peers (peers.cpp), the noisy f pruned first (pruning.cpp), the parallel
+// builder (parallel.cpp) and each of the two graph paths (paths.cpp). One Graph_case per mesh
+// and function carries all their medians.
 
 #ifndef REEB_GRAPH_BENCHMARK_GRAPH_SERIES_H
 #define REEB_GRAPH_BENCHMARK_GRAPH_SERIES_H
@@ -18,6 +19,21 @@
 #include <vector>
 
 namespace bench {
+
+// Our graph's node and arc vertex ids (graph_job.h), to compare it with another graph.
+struct Graph_signature { std::string nodes, arcs; };
+
+// The repeats of one graph job (graph_job.h) on one case.
+struct Graph_runs
+{
+  std::string status = "not run", message;
+  int runs = 0;
+  std::map<std::string, double> median;      // setup, the steps, seconds, cpu, peak_kb
+  std::map<std::string, std::string> info;   // of the first run: path, saddles, traced_saddles, nodes, arcs, L, ...
+  Graph_signature signature;                 // of the first run
+  double at(const char* k) const { auto it = median.find(k); return it == median.end() ? std::nan("") : it->second; }
+  std::string get(const char* k) const { auto it = info.find(k); return it == info.end() ? std::string() : it->second; }
+};
 
 struct Graph_case : Case_id
 {
@@ -49,10 +65,9 @@ struct Graph_case : Case_id
   // ours with Parallel_if_available_tag (smooth f, built with TBB)
   std::string par_status = "not run", par_agreement;
   double par = std::nan(""), par_cpu = std::nan("");
+  // each graph path forced (section "paths"; ours is the automatic choice)
+  Graph_runs all_saddles, loop_saddles;
 };
-
-// Our graph's node and arc vertex ids (graph_job.h), to compare it with another graph.
-struct Graph_signature { std::string nodes, arcs; };
 
 // Runs the section; appends one Graph_case per mesh and function.
 void run_graph_series(Context& ctx, std::vector<Graph_case>& cases);

@@ -7,8 +7,9 @@
 // Sections, each repeat of each measurement in its own forked child process (harness/):
 //   graph        for every mesh (generated scaling series, then the shared real meshes) and
 //                function (smooth height, noisy height with s ~ n/10 saddles), in
-//                graph_series.cpp: our graph (scaling.cpp), its peers (peers.cpp), the noisy f
-//                pruned first (pruning.cpp), the parallel builder (parallel.cpp);
+//                graph_series.cpp: our graph (scaling.cpp), each of its two paths (paths.cpp),
+//                its peers (peers.cpp), the noisy f pruned first (pruning.cpp), the parallel
+//                builder (parallel.cpp);
 //   functions    the package's scalar functions next to the graph of their result (functions.cpp);
 //   frames       a time-varying function with one reused builder (frames.cpp).
 // It writes raw.csv (one line per run), table.md (medians and ratios) and scaling.svg
@@ -82,12 +83,13 @@ void write_table(const std::vector<Graph_case>& rs, const std::vector<Function_s
       << "library revision " << revision << "), on " << env << "; the run took " << fmt(wall) << " s.\n\n";
   out << "Times are medians over the repeats (each repeat in its own forked process), in milliseconds. "
          "*ours* = `Reeb_graph_builder` construction (setup: validation; a `Surface_mesh` is read in place) "
-         "+ its call = what `compute_reeb_graph` does; *cc* = one `PMP::connected_components` on the input mesh; "
+         "+ its call with the automatic choice of the graph path = what `compute_reeb_graph` does; *cc* = one `PMP::connected_components` on the input mesh; "
          "*incr* = the paper's incremental variant (our steps without *patches*, plus max(s,1) connected-components "
          "passes over the cut mesh; `~` = extrapolated from the passes done in "
       << fmt(opt.incremental_budget) << " s); *vtk* = `vtkReebGraph::Build`, stopped past " << fmt(opt.vtk_budget)
       << " s. Memory = peak resident set above the loaded mesh (VmHWM − VmRSS after `malloc_trim`, in the child), "
-         "per input vertex. s = saddle vertices of f, L = edges crossed by the critical contours.\n\n";
+         "per input vertex. s = saddle vertices of f, L = edges crossed by the contours that ours traced (all the "
+         "critical contours on the all-saddle path, those of the loop saddles on the other).\n\n";
 
   if(!rs.empty()) write_graph_sections(out, rs, opt);
   write_pruned_section(out, rs);

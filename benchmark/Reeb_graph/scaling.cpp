@@ -109,18 +109,17 @@ void write_memory_target(std::ostream& out, const std::vector<Graph_case>& rs)
   }
 }
 
-// The exact graph of the noisy f against the smooth f at the same n.
+// The exact graph of the noisy f against the smooth f at the same n (ours: the automatic path).
 void write_noisy_target(std::ostream& out, const std::vector<Graph_case>& rs)
 {
   double worst = 0, worst_cpu = 0;
   std::string where;
-  std::size_t skipped = 0, compared = 0;
+  std::size_t failed = 0, compared = 0;
   for(const Graph_case& c : rs)
     if(c.function == "noisy" && c.n >= 10000) {
-      const Graph_case* sm = nullptr;
-      for(const Graph_case& d : rs) if(d.series == c.series && d.mesh == c.mesh && d.function == "smooth") sm = &d;
+      const Graph_case* sm = smooth_of(rs, c);
       if(!sm || sm->ours_status != "ok") continue;
-      if(c.ours_status != "ok") { ++skipped; continue; }
+      if(c.ours_status != "ok") { ++failed; continue; }
       ++compared;
       const double r = c.ours.at("seconds") / sm->ours.at("seconds"), rc = c.ours.at("cpu") / sm->ours.at("cpu");
       if(r > worst) { worst = r; where = c.mesh; }
@@ -128,7 +127,7 @@ void write_noisy_target(std::ostream& out, const std::vector<Graph_case>& rs)
     }
   out << "| noisy f (s ≈ n/10) ≤ 3× smooth at the same n | worst over the " << compared
       << " meshes with n ≥ 10k where it ran: " << fmt(worst) << "×; " << fmt(worst_cpu) << "× (" << where << "); "
-      << skipped << " more not run (predicted L too large) | " << verdict(worst <= 3 && skipped == 0, worst_cpu <= 3 && skipped == 0)
+      << failed << " more without a result | " << verdict(worst <= 3 && failed == 0, worst_cpu <= 3 && failed == 0)
       << " |\n";
 }
 
@@ -164,34 +163,47 @@ void write_series_table(std::ostream& out, const std::vector<Graph_case>& rs, co
 
 } // namespace
 
-void run_ours(Context& ctx, const Mesh& mesh, Scalar_map f, int repeats, std::size_t max_L, Graph_case& c,
-              Graph_signature& signature)
+Graph_runs run_graph_job(Context& ctx, const Case_id& id, const Mesh& mesh, Scalar_map f, int repeats,
+                         const std::string& method, CGAL::Reeb_graph_contouring contouring, bool whole_cut_size)
 {
-  if(c.predicted_capped) {
-    c.ours_status = "skipped";
-    c.ours_message = "L > " + fmt_n(max_L) + " predicted";
-    return;
-  }
   const Options& opt = ctx.opt;
+  Graph_runs g;
   std::map<std::string, std::vector<double> > samples;
-  c.ours_status = "ok";
+  g.status = "ok";
   for(int r = 0; r < repeats; ++r) {
-    Child_result res = run_in_child([&](Kv& kv) { job_ours(mesh, f, r == 0, kv); }, opt.ours_budget, opt.mem_limit_gb);
-    ctx.raw.row(c, "ours", r, res, "cpu=" + res.str("cpu") + " loops=" + res.str("loops") +
-                                   " saddle_nodes=" + res.str("saddle_nodes") + " cut_faces=" + res.str("cut_faces") +
-                                   " page_faults=" + res.str("page_faults"));
-    if(res.status != "ok") { c.ours_status = res.status; c.ours_message = res.message; break; }
-    for(const char* k : {"setup", "order", "classify", "trace", "cut", "patches", "assemble", "seconds", "cpu", "peak_kb"})
+    Child_result res = run_in_child([&](Kv& kv) { job_ours(mesh, f, r == 0, kv, whole_cut_size, contouring); },
+                                    opt.ours_budget, opt.mem_limit_gb);
+    std::string extra = "cpu=" + res.str("cpu");
+    for(const char* k : {"loops", "saddle_nodes", "cut_faces", "page_faults", "path", "saddles", "traced_saddles", "sort",
+                         "sweeps", "contour_tree"})
+      extra += std::string(" ") + k + "=" + res.str(k);
+    ctx.raw.row(id, method, r, res, extra);
+    if(res.status != "ok") { g.status = res.status; g.message = res.message; break; }
+    for(const char* k : {"setup", "order", "classify", "trace", "cut", "patches", "assemble", "sort", "sweeps",
+                         "contour_tree", "seconds", "cpu", "peak_kb"})
       samples[k].push_back(res.num(k));
     if(r == 0) {
-      for(const char* k : {"nodes", "arcs", "contours", "L", "cut_vertices", "cut_faces", "loops", "saddle_nodes"})
-        c.ours_info[k] = res.str(k);
-      signature.nodes = res.str("sig_nodes"); signature.arcs = res.str("sig_arcs");
+      for(const char* k : {"nodes", "arcs", "contours", "L", "cut_vertices", "cut_faces", "loops", "saddle_nodes", "path",
+                           "saddles", "traced_saddles"})
+        g.info[k] = res.str(k);
+      g.signature.nodes = res.str("sig_nodes"); g.signature.arcs = res.str("sig_arcs");
     }
-    ++c.ours_runs;
-    if(enough_runs(res.num("seconds"), c.ours_runs)) break;
+    ++g.runs;
+    if(enough_runs(res.num("seconds"), g.runs)) break;
   }
-  for(auto& kvp : samples) c.ours[kvp.first] = median(kvp.second);
+  for(auto& kvp : samples) g.median[kvp.first] = median(kvp.second);
+  return g;
+}
+
+void run_ours(Context& ctx, const Mesh& mesh, Scalar_map f, int repeats, Graph_case& c, Graph_signature& signature)
+{
+  // The cut along all the critical contours is as big as their length: its size is reported
+  // only where their predicted length is within the budget.
+  const Graph_runs g = run_graph_job(ctx, c, mesh, f, repeats, "ours", CGAL::Reeb_graph_contouring::automatic,
+                                     !c.predicted_capped);
+  c.ours_status = g.status; c.ours_message = g.message; c.ours_runs = g.runs;
+  c.ours = g.median; c.ours_info = g.info;
+  signature = g.signature;
 }
 
 void write_scaling_targets(std::ostream& out, const std::vector<Graph_case>& rs)

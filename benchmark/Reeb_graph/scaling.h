@@ -1,14 +1,15 @@
 // Copyright (c) 2026 The Reeb_graph developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Section "graph", our side: compute_reeb_graph (the builder) on every mesh and function of
-// the series, its per-step times and memory; the targets on linearity, speed against one
+// Section "graph", our side: compute_reeb_graph (the builder, automatic path) on every mesh
+// and function of the series, its per-step times and memory; the targets on linearity, speed against one
 // connected_components, memory and noisy f; the per-series tables; scaling.svg.
 
 #ifndef REEB_GRAPH_BENCHMARK_SCALING_H
 #define REEB_GRAPH_BENCHMARK_SCALING_H
 
 #include "graph_series.h"
+#include "harness/graph_job.h"
 #include "harness/meshes.h"
 
 #include <cstddef>
@@ -18,11 +19,14 @@
 
 namespace bench {
 
-// Our builder on f, `repeats` times (fewer when long), unless c.predicted_capped: then the
-// case is "skipped" (its predicted L exceeds max_L). Fills c.ours*, and `signature` from the
-// first run.
-void run_ours(Context& ctx, const Mesh& mesh, Scalar_map f, int repeats, std::size_t max_L, Graph_case& c,
-              Graph_signature& signature);
+// job_ours with `contouring` on f, `repeats` times (fewer when long), each run a raw.csv line
+// of `method`.
+Graph_runs run_graph_job(Context& ctx, const Case_id& id, const Mesh& mesh, Scalar_map f, int repeats,
+                         const std::string& method, CGAL::Reeb_graph_contouring contouring, bool whole_cut_size);
+
+// Our graph as compute_reeb_graph makes it (the automatic path). Fills c.ours*, and
+// `signature` from the first run.
+void run_ours(Context& ctx, const Mesh& mesh, Scalar_map f, int repeats, Graph_case& c, Graph_signature& signature);
 
 // The rows of the targets table on our graph (linear, fast, memory, noisy f).
 void write_scaling_targets(std::ostream& out, const std::vector<Graph_case>& rs);

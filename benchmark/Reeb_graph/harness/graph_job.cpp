@@ -37,14 +37,25 @@ std::string signature_arcs(const Graph& rg)
   return os.str();
 }
 
+const char* path_name(CGAL::Reeb_graph_contouring c)
+{
+  switch(c) {
+    case CGAL::Reeb_graph_contouring::all_saddles: return "all_saddles";
+    case CGAL::Reeb_graph_contouring::loop_saddles: return "loop_saddles";
+    default: return "automatic";
+  }
+}
+
 template <class ConcurrencyTag>
-void job_ours(const Mesh& mesh, Scalar_map f, bool signature, Kv& kv, bool whole_cut_size)
+void job_ours(const Mesh& mesh, Scalar_map f, bool signature, Kv& kv, bool whole_cut_size,
+              CGAL::Reeb_graph_contouring contouring)
 {
   const long base = memory_baseline_kb();
   const long faults0 = minor_page_faults();
   const double c0 = cpu_seconds();
   const double t0 = now_seconds();
   CGAL::Reeb_graph_builder<Mesh, CGAL::Default, ConcurrencyTag> builder(mesh);
+  builder.set_contouring(contouring);
   const double t1 = now_seconds();
   Graph rg;
   builder(f, rg);
@@ -60,7 +71,13 @@ void job_ours(const Mesh& mesh, Scalar_map f, bool signature, Kv& kv, bool whole
   kv.put_double("cut", st.cut);
   kv.put_double("patches", st.patches);
   kv.put_double("assemble", st.assemble);
+  kv.put_double("sort", st.sort);
+  kv.put_double("sweeps", st.sweeps);
+  kv.put_double("contour_tree", st.contour_tree);
   kv.put_double("seconds", t2 - t0);
+  kv.put("path", path_name(builder.contouring_used()));
+  kv.put("saddles", builder.number_of_saddles());
+  kv.put("traced_saddles", builder.number_of_traced_saddles());
   kv.put("nodes", num_vertices(rg));
   kv.put("arcs", num_edges(rg));
   kv.put("loops", CGAL::number_of_loops(rg));
@@ -79,7 +96,8 @@ void job_ours(const Mesh& mesh, Scalar_map f, bool signature, Kv& kv, bool whole
   }
 }
 
-template void job_ours<CGAL::Sequential_tag>(const Mesh&, Scalar_map, bool, Kv&, bool);
-template void job_ours<CGAL::Parallel_if_available_tag>(const Mesh&, Scalar_map, bool, Kv&, bool);
+template void job_ours<CGAL::Sequential_tag>(const Mesh&, Scalar_map, bool, Kv&, bool, CGAL::Reeb_graph_contouring);
+template void job_ours<CGAL::Parallel_if_available_tag>(const Mesh&, Scalar_map, bool, Kv&, bool,
+                                                        CGAL::Reeb_graph_contouring);
 
 } // namespace bench

@@ -25,14 +25,23 @@ typedef CGAL::Reeb_graph<Mesh> Graph;
 std::string signature_nodes(const Graph& rg);
 std::string signature_arcs(const Graph& rg);
 
-// Reports cpu, page_faults, peak_kb, setup, the step times, seconds, nodes, arcs, loops,
-// saddle_nodes, contours, L; cut_vertices and cut_faces when `whole_cut_size` (the cut mesh
-// is made on demand, after the timing); sig_nodes and sig_arcs when `signature`.
-template <class ConcurrencyTag = CGAL::Sequential_tag>
-void job_ours(const Mesh& mesh, Scalar_map f, bool signature, Kv& kv, bool whole_cut_size = true);
+// "all_saddles", "loop_saddles" or "automatic".
+const char* path_name(CGAL::Reeb_graph_contouring c);
 
-extern template void job_ours<CGAL::Sequential_tag>(const Mesh&, Scalar_map, bool, Kv&, bool);
-extern template void job_ours<CGAL::Parallel_if_available_tag>(const Mesh&, Scalar_map, bool, Kv&, bool);
+// The graph path `contouring` (automatic: the builder's choice). Reports cpu, page_faults,
+// peak_kb, setup, the step times of both paths, seconds, path (the one taken), saddles,
+// traced_saddles, nodes, arcs, loops, saddle_nodes, contours and L (of the contours traced);
+// cut_vertices and cut_faces when `whole_cut_size` (the cut along all the critical contours,
+// made on demand after the timing: as big as their length); sig_nodes and sig_arcs when
+// `signature`.
+template <class ConcurrencyTag = CGAL::Sequential_tag>
+void job_ours(const Mesh& mesh, Scalar_map f, bool signature, Kv& kv, bool whole_cut_size = true,
+              CGAL::Reeb_graph_contouring contouring = CGAL::Reeb_graph_contouring::automatic);
+
+extern template void job_ours<CGAL::Sequential_tag>(const Mesh&, Scalar_map, bool, Kv&, bool,
+                                                    CGAL::Reeb_graph_contouring);
+extern template void job_ours<CGAL::Parallel_if_available_tag>(const Mesh&, Scalar_map, bool, Kv&, bool,
+                                                               CGAL::Reeb_graph_contouring);
 
 } // namespace bench
 

@@ -1,0 +1,179 @@
+// Copyright (c) 2026 The Reeb_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#include "paths.h"
+
+#include "harness/format.h"
+#include "harness/graph_job.h"
+#include "scaling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+
+namespace bench {
+
+namespace {
+
+double seconds_of(const Graph_runs& g) { return g.status == "ok" ? g.at("seconds") : std::nan(""); }
+double cpu_of(const Graph_runs& g) { return g.status == "ok" ? g.at("cpu") : std::nan(""); }
+
+// The faster of the two forced paths (NaN when neither ran); fmin ignores a NaN.
+double faster_seconds(const Graph_case& c) { return std::fmin(seconds_of(c.all_saddles), seconds_of(c.loop_saddles)); }
+double faster_cpu(const Graph_case& c) { return std::fmin(cpu_of(c.all_saddles), cpu_of(c.loop_saddles)); }
+
+double chosen_seconds(const Graph_case& c) { return c.ours_status == "ok" ? c.ours.at("seconds") : std::nan(""); }
+double chosen_cpu(const Graph_case& c) { return c.ours_status == "ok" ? c.ours.at("cpu") : std::nan(""); }
+
+std::string bytes_per_vertex(double peak_kb, std::size_t n) { return fmt(peak_kb * 1024 / double(n)); }
+
+// A forced path's time (with its number of runs when below 3) and memory, or its status.
+std::string path_cells(const Graph_runs& g, std::size_t n)
+{
+  if(g.status != "ok") return g.status + (g.message.empty() ? "" : ": " + g.message) + " | –";
+  return "**" + fmt_ms(g.at("seconds")) + (g.runs < 3 ? " (" + std::to_string(g.runs) + " run)" : "") + "** | " +
+         bytes_per_vertex(g.at("peak_kb"), n);
+}
+
+std::string loop_steps(const Graph_runs& g)
+{
+  if(g.status != "ok") return "–";
+  std::string s;
+  for(const char* k : {"classify", "sort", "sweeps", "trace", "cut", "contour_tree"})
+    s += (s.empty() ? "" : " · ") + fmt_ms(g.at(k));
+  return s;
+}
+
+std::string traced_and_settled(const Graph_runs& loop)
+{
+  if(loop.status != "ok") return "–";
+  const long saddles = std::atol(loop.get("saddles").c_str()), traced = std::atol(loop.get("traced_saddles").c_str());
+  return std::to_string(traced) + " / " + std::to_string(saddles - traced);
+}
+
+std::string same_graphs(const Graph_case& c)
+{
+  if(c.all_saddles.status != "ok" || c.loop_saddles.status != "ok") return "–";
+  return c.all_saddles.signature.nodes == c.loop_saddles.signature.nodes &&
+         c.all_saddles.signature.arcs == c.loop_saddles.signature.arcs ? "same" : "DIFFERENT";
+}
+
+std::string short_path(const std::string& path)
+{
+  return path == "all_saddles" ? "all" : path == "loop_saddles" ? "loop" : path;
+}
+
+// The case of `series` and `function` whose n is nearest to near_n, among those where ours ran.
+const Graph_case* nearest(const std::vector<Graph_case>& rs, const std::string& series, const std::string& function,
+                          std::size_t near_n)
+{
+  const Graph_case* best = nullptr;
+  auto distance = [&](const Graph_case& c) { return std::abs(std::log(double(c.n) / double(near_n))); };
+  for(const Graph_case& c : rs)
+    if(c.series == series && c.function == function && c.ours_status == "ok" && (!best || distance(c) < distance(*best)))
+      best = &c;
+  return best;
+}
+
+void write_choice_target(std::ostream& out, const std::vector<Graph_case>& rs)
+{
+  double worst = 0, worst_cpu = 0;
+  std::string where, where_cpu;
+  std::size_t compared = 0, above = 0;
+  for(const Graph_case& c : rs) {
+    if(!in_paths_section(c)) continue;
+    const double r = chosen_seconds(c) / faster_seconds(c), rc = chosen_cpu(c) / faster_cpu(c);
+    if(std::isnan(r)) continue;
+    ++compared;
+    above += r > 1.1;
+    if(r > worst) { worst = r; where = c.mesh + " " + c.function; }
+    if(rc > worst_cpu) { worst_cpu = rc; where_cpu = c.mesh + " " + c.function; }
+  }
+  if(compared == 0) return;
+  out << "| automatic path ≤ 1.1× the faster of the two paths, every case of the paths table | worst " << fmt(worst) << "× ("
+      << where << "); " << fmt(worst_cpu) << "× (" << where_cpu << "); above 1.1× on " << above << " of " << compared
+      << " (wall) | " << verdict(worst <= 1.1, worst_cpu <= 1.1) << " |\n";
+}
+
+void write_memory_target(std::ostream& out, const std::vector<Graph_case>& rs)
+{
+  const Graph_case* smooth = nearest(rs, "torus", "smooth", 1000000);
+  const Graph_case* noisy = nearest(rs, "torus", "noisy", 1000000);
+  if(!smooth || !noisy) return;
+  const double bs = smooth->ours.at("peak_kb") * 1024 / double(smooth->n);
+  const double bn = noisy->ours.at("peak_kb") * 1024 / double(noisy->n);
+  out << "| memory: peak above the loaded mesh ≤ 100 bytes/vertex at 1M, smooth and noisy f (automatic path) | torus "
+      << fmt_n(smooth->n) << ": smooth " << fmt(bs) << ", noisy " << fmt(bn) << " B/vertex";
+  const Graph_case* loop_smooth = nearest(rs, "loop", "smooth", 1000000);
+  const Graph_case* loop_noisy = nearest(rs, "loop", "noisy", 1000000);
+  if(loop_smooth && loop_noisy)
+    out << "; Loop " << fmt_n(loop_smooth->n) << ": " << bytes_per_vertex(loop_smooth->ours.at("peak_kb"), loop_smooth->n)
+        << ", " << bytes_per_vertex(loop_noisy->ours.at("peak_kb"), loop_noisy->n) << " B/vertex";
+  out << " | " << (bs <= 100 && bn <= 100 ? "met" : "NOT met") << " |\n";
+}
+
+} // namespace
+
+bool in_paths_section(const Graph_case& c)
+{
+  return (c.series == "torus" || c.series == "loop" || c.series == "real") && c.n >= 10000;
+}
+
+void run_paths(Context& ctx, const Mesh& mesh, Scalar_map f, int repeats, std::size_t max_L, Graph_case& c)
+{
+  if(c.predicted_capped) {
+    c.all_saddles.status = "skipped";
+    c.all_saddles.message = "L > " + fmt_n(max_L) + " predicted";
+  } else {
+    c.all_saddles = run_graph_job(ctx, c, mesh, f, repeats, "all-saddles", CGAL::Reeb_graph_contouring::all_saddles, false);
+  }
+  c.loop_saddles = run_graph_job(ctx, c, mesh, f, repeats, "loop-saddles", CGAL::Reeb_graph_contouring::loop_saddles, false);
+}
+
+void write_paths_targets(std::ostream& out, const std::vector<Graph_case>& rs)
+{
+  write_choice_target(out, rs);
+  write_memory_target(out, rs);
+}
+
+void write_paths_section(std::ostream& out, const std::vector<Graph_case>& rs)
+{
+  std::ostringstream rows;
+  for(const Graph_case& c : rs) {
+    if(!in_paths_section(c)) continue;
+    const Graph_case* sm = c.function == "smooth" ? nullptr : smooth_of(rs, c);
+    rows << "| " << c.mesh << " | " << c.n << " | " << c.function << " | " << c.s << " | "
+         << traced_and_settled(c.loop_saddles) << " | " << (c.predicted_capped ? "> " : "") << c.predicted_L << " | "
+         << path_cells(c.all_saddles, c.n) << " | " << path_cells(c.loop_saddles, c.n) << " | "
+         << loop_steps(c.loop_saddles) << " | " << same_graphs(c) << " | ";
+    if(c.ours_status == "ok")
+      rows << short_path(c.ours_info.at("path")) << " | **" << fmt_ms(chosen_seconds(c)) << "** | "
+           << bytes_per_vertex(c.ours.at("peak_kb"), c.n) << " | " << ratio(chosen_seconds(c), faster_seconds(c)) << " ("
+           << ratio(chosen_cpu(c), faster_cpu(c)) << ") | "
+           << (sm ? ratio(chosen_seconds(c), chosen_seconds(*sm)) + " (" + ratio(chosen_cpu(c), chosen_cpu(*sm)) + ")" : "–")
+           << " |\n";
+    else
+      rows << c.ours_status << ": " << c.ours_message << " | – | – | – | – |\n";
+  }
+  if(rows.str().empty()) return;
+  out << "## Graph paths: all saddles, loop saddles, and the automatic choice\n\n"
+         "The builder forced to each path with `set_contouring()` (= the named parameter `contouring`): *all-saddle* "
+         "traces the level set through every saddle and cuts the mesh along all these contours (skipped where the "
+         "predicted length L of all the critical contours exceeds the budget); *loop-saddle* settles the saddles "
+         "that the join and split sweeps explain, traces and cuts only the others, and takes the rest from the "
+         "contour trees of the pieces. *automatic* = *ours* of the tables above (`compute_reeb_graph`'s default: "
+         "the path it took, its time and memory). Medians of forked repeats, wall-clock milliseconds; memory = peak "
+         "above the loaded mesh per vertex. *traced / settled*: saddles the loop-saddle path traced / settled "
+         "without tracing. *loop steps*: classify · sort · sweeps · trace · cut · contour trees of the loop-saddle "
+         "path. *graphs*: the two paths' nodes and arcs (input vertex ids) compared. *chosen / faster*: automatic "
+         "against the faster forced path, wall (CPU). *noisy / smooth*: automatic on the noisy f against automatic "
+         "on the smooth f of the same mesh, wall (CPU).\n\n"
+         "| mesh | n | f | s | traced / settled | L (all, predicted) | **all-saddle** | B/vertex | **loop-saddle** "
+         "| B/vertex | loop steps | graphs | automatic path | **automatic** | B/vertex | chosen / faster | noisy / smooth |\n"
+         "|---|--:|---|--:|--:|--:|--:|--:|--:|--:|--:|---|---|--:|--:|--:|--:|\n"
+      << rows.str() << "\n";
+}
+
+} // namespace bench

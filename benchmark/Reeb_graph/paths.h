@@ -1,0 +1,36 @@
+// Copyright (c) 2026 The Reeb_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Section "graph", the two graph paths: on the torus and Loop series and the real meshes from
+// 10k vertices, smooth and noisy f, the builder forced to the all-saddle path (trace and cut
+// every critical contour; skipped where their predicted length exceeds the budget) and to the
+// loop-saddle path (trace only the loop saddles, contour trees for the rest), next to the path
+// the automatic choice took (ours): times, memory, traced and settled saddles, and whether the
+// choice was within 1.1x of the faster path.
+
+#ifndef REEB_GRAPH_BENCHMARK_PATHS_H
+#define REEB_GRAPH_BENCHMARK_PATHS_H
+
+#include "graph_series.h"
+#include "harness/meshes.h"
+
+#include <cstddef>
+#include <ostream>
+#include <vector>
+
+namespace bench {
+
+// The cases of the section.
+bool in_paths_section(const Graph_case& c);
+
+// Fills c.all_saddles and c.loop_saddles; max_L is the budget of the predicted length.
+void run_paths(Context& ctx, const Mesh& mesh, Scalar_map f, int repeats, std::size_t max_L, Graph_case& c);
+
+// The targets rows: the automatic choice within 1.1x of the faster path, memory at 1M.
+void write_paths_targets(std::ostream& out, const std::vector<Graph_case>& rs);
+// The section "Graph paths".
+void write_paths_section(std::ostream& out, const std::vector<Graph_case>& rs);
+
+} // namespace bench
+
+#endif
