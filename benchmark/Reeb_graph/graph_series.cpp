@@ -14,6 +14,7 @@
 #include "scaling.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -72,6 +73,7 @@ void run_mesh(Context& ctx, Vtk_runs& vtk, std::vector<Graph_case>& cases, const
     Graph_case c;
     static_cast<Case_id&>(c) = id;
     c.function = spec.label;
+    if(opt.only_paths() && !in_paths_section(c)) continue;
     std::vector<double> values = smooth;
     if(spec.saddle_ratio > 0) values = noisy_values(mesh, smooth, spec.saddle_ratio, c.noise_amplitude);
     Scalar_map f = add_scalar_map(mesh, values);
@@ -85,16 +87,21 @@ void run_mesh(Context& ctx, Vtk_runs& vtk, std::vector<Graph_case>& cases, const
     Graph_signature signature;
     run_ours(ctx, mesh, f, repeats, c, signature);
     if(in_paths_section(c)) run_paths(ctx, mesh, f, repeats, max_L, c);
-    if(spec.saddle_ratio > 0) run_pruned(ctx, mesh, f, repeats, c);
+    if(!opt.only_paths()) {
+      if(spec.saddle_ratio > 0) run_pruned(ctx, mesh, f, repeats, c);
 #ifdef CGAL_LINKED_WITH_TBB
-    else if(c.ours_status == "ok") run_parallel(ctx, mesh, f, repeats, signature, c);
+      else if(c.ours_status == "ok") run_parallel(ctx, mesh, f, repeats, signature, c);
 #endif
-    if(c.ours_status == "ok" && !c.predicted_capped) run_incremental(ctx, mesh, f, c);
-    if(opt.vtk && run_vtk) vtk.run(ctx, mesh, values, repeats, signature, c);
+      if(c.ours_status == "ok" && !c.predicted_capped) run_incremental(ctx, mesh, f, c);
+      if(opt.vtk && run_vtk) vtk.run(ctx, mesh, values, repeats, signature, c);
+    }
 
     std::cout << " | " << spec.label << ": s=" << c.s << " L=" << c.predicted_L << (est.capped ? "+" : "")
-              << " ours=" << (c.ours_status == "ok" ? fmt_ms(c.ours["seconds"]) : "–") << "ms (" << c.ours_status << ") vtk=" << fmt_ms(c.vtk)
-              << "ms (" << c.vtk_status << ")" << std::flush;
+              << " ours=" << (c.ours_status == "ok" ? fmt_ms(c.ours["seconds"]) : "–") << "ms (" << c.ours_status << ")";
+    if(in_paths_section(c))
+      std::cout << " all-saddles=" << fmt_ms(c.all_saddles.at("seconds")) << "ms (" << c.all_saddles.status
+                << ") loop-saddles=" << fmt_ms(c.loop_saddles.at("seconds")) << "ms (" << c.loop_saddles.status << ")";
+    std::cout << " vtk=" << fmt_ms(c.vtk) << "ms (" << c.vtk_status << ")" << std::flush;
     cases.push_back(c);
     mesh.remove_property_map(f);
   }
@@ -116,7 +123,7 @@ void run_graph_series(Context& ctx, std::vector<Graph_case>& cases)
     // Scaling in s at fixed n: the same torus, noise calibrated to several saddle densities.
     const std::size_t n = opt.quick ? 31623 : 100000;
     const std::string name = "torus-" + fmt_n(n) + "-s";
-    if(ctx.wanted(name) && (!opt.max_n || n <= opt.max_n)) {
+    if(!opt.only_paths() && ctx.wanted(name) && (!opt.max_n || n <= opt.max_n)) {
       Mesh m = make_torus(n);
       std::vector<Function_spec> fs;
       for(double r : {0.0001, 0.001, 0.01, 0.03}) {
@@ -157,6 +164,17 @@ const Graph_case* smooth_of(const std::vector<Graph_case>& rs, const Graph_case&
 {
   for(const Graph_case& d : rs) if(d.series == c.series && d.mesh == c.mesh && d.function == "smooth") return &d;
   return nullptr;
+}
+
+const Graph_case* nearest_case(const std::vector<Graph_case>& rs, const std::string& series, const std::string& function,
+                               std::size_t near_n)
+{
+  const Graph_case* best = nullptr;
+  auto distance = [&](const Graph_case& c) { return std::abs(std::log(double(c.n) / double(near_n))); };
+  for(const Graph_case& c : rs)
+    if(c.series == series && c.function == function && c.ours_status == "ok" && (!best || distance(c) < distance(*best)))
+      best = &c;
+  return best;
 }
 
 void write_graph_sections(std::ostream& out, const std::vector<Graph_case>& rs, const Options& opt)

@@ -75,6 +75,10 @@ void run_graph_series(Context& ctx, std::vector<Graph_case>& cases);
 // The targets table, then one table per series (table.md).
 void write_graph_sections(std::ostream& out, const std::vector<Graph_case>& rs, const Options& opt);
 
+// The case of `series` and `function` whose n is nearest to near_n, among those where ours ran.
+const Graph_case* nearest_case(const std::vector<Graph_case>& rs, const std::string& series, const std::string& function,
+                               std::size_t near_n);
+
 // The smooth f's case of the same mesh as c.
 const Graph_case* smooth_of(const std::vector<Graph_case>& rs, const Graph_case& c);
 

@@ -17,7 +17,7 @@
 //
 //   reeb_graph_benchmark [--quick] [--out DIR] [--data DIR] [--no-vtk] [--only SUBSTRING]
 //                        [--max-n N] [--vtk-budget S] [--incremental-budget S] [--mem-limit-gb G]
-//                        [--sections graph,functions,frames] [--function-budget S] [--frames K]
+//                        [--sections graph,paths,functions,frames] [--function-budget S] [--frames K]
 //   reeb_graph_benchmark --profile SPEC [--function smooth|noisy|pruned] [--repeat K]
 //                        [--profile-cc] [--parallel] [--child]
 //       runs only our builder (profile.cpp).
@@ -121,7 +121,7 @@ int main(int argc, char** argv)
   std::vector<Function_summary> function_results;
   std::vector<Frames_summary> frame_results;
 
-  if(opt.sections.count("graph")) run_graph_series(ctx, graph_cases);
+  if(opt.sections.count("graph") || opt.sections.count("paths")) run_graph_series(ctx, graph_cases);
   if(opt.sections.count("functions")) run_functions(ctx, function_results);
   if(opt.sections.count("frames")) run_frames(ctx, frame_results);
 

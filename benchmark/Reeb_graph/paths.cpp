@@ -65,18 +65,6 @@ std::string short_path(const std::string& path)
   return path == "all_saddles" ? "all" : path == "loop_saddles" ? "loop" : path;
 }
 
-// The case of `series` and `function` whose n is nearest to near_n, among those where ours ran.
-const Graph_case* nearest(const std::vector<Graph_case>& rs, const std::string& series, const std::string& function,
-                          std::size_t near_n)
-{
-  const Graph_case* best = nullptr;
-  auto distance = [&](const Graph_case& c) { return std::abs(std::log(double(c.n) / double(near_n))); };
-  for(const Graph_case& c : rs)
-    if(c.series == series && c.function == function && c.ours_status == "ok" && (!best || distance(c) < distance(*best)))
-      best = &c;
-  return best;
-}
-
 void write_choice_target(std::ostream& out, const std::vector<Graph_case>& rs)
 {
   double worst = 0, worst_cpu = 0;
@@ -99,15 +87,15 @@ void write_choice_target(std::ostream& out, const std::vector<Graph_case>& rs)
 
 void write_memory_target(std::ostream& out, const std::vector<Graph_case>& rs)
 {
-  const Graph_case* smooth = nearest(rs, "torus", "smooth", 1000000);
-  const Graph_case* noisy = nearest(rs, "torus", "noisy", 1000000);
+  const Graph_case* smooth = nearest_case(rs, "torus", "smooth", 1000000);
+  const Graph_case* noisy = nearest_case(rs, "torus", "noisy", 1000000);
   if(!smooth || !noisy) return;
   const double bs = smooth->ours.at("peak_kb") * 1024 / double(smooth->n);
   const double bn = noisy->ours.at("peak_kb") * 1024 / double(noisy->n);
   out << "| memory: peak above the loaded mesh ≤ 100 bytes/vertex at 1M, smooth and noisy f (automatic path) | torus "
       << fmt_n(smooth->n) << ": smooth " << fmt(bs) << ", noisy " << fmt(bn) << " B/vertex";
-  const Graph_case* loop_smooth = nearest(rs, "loop", "smooth", 1000000);
-  const Graph_case* loop_noisy = nearest(rs, "loop", "noisy", 1000000);
+  const Graph_case* loop_smooth = nearest_case(rs, "loop", "smooth", 1000000);
+  const Graph_case* loop_noisy = nearest_case(rs, "loop", "noisy", 1000000);
   if(loop_smooth && loop_noisy)
     out << "; Loop " << fmt_n(loop_smooth->n) << ": " << bytes_per_vertex(loop_smooth->ours.at("peak_kb"), loop_smooth->n)
         << ", " << bytes_per_vertex(loop_noisy->ours.at("peak_kb"), loop_noisy->n) << " B/vertex";

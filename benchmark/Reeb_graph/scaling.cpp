@@ -49,17 +49,6 @@ Fit fit(const std::vector<Graph_case>& rs, const std::string& series, const std:
   return f;
 }
 
-const Graph_case* find_result(const std::vector<Graph_case>& rs, const std::string& series, const std::string& function,
-                           std::size_t near_n)
-{
-  const Graph_case* best = nullptr;
-  for(const Graph_case& c : rs)
-    if(c.series == series && c.function == function && c.ours_status == "ok")
-      if(!best || std::abs(std::log(double(c.n) / double(near_n))) < std::abs(std::log(double(best->n) / double(near_n))))
-        best = &c;
-  return best;
-}
-
 double ours_total(const Graph_case& c) { return c.ours_status == "ok" ? c.ours.at("seconds") : std::nan(""); }
 double ours_cpu(const Graph_case& c) { return c.ours_status == "ok" ? c.ours.at("cpu") : std::nan(""); }
 
@@ -87,7 +76,7 @@ void write_fast_target(std::ostream& out, const std::vector<Graph_case>& rs)
       if(r > worst) { worst = r; where = c.mesh; }
       if(rc > worst_cpu) { worst_cpu = rc; where_cpu = c.mesh; }
     }
-  const Graph_case* m = find_result(rs, "torus", "smooth", 1000000);
+  const Graph_case* m = nearest_case(rs, "torus", "smooth", 1000000);
   out << "| fast: ours ≤ 4× one connected_components (smooth f) | "
       << (m ? "torus " + fmt_n(m->n) + ": " + ratio(m->ours.at("seconds"), m->cc) + "×; " +
                   ratio(m->ours.at("cpu"), m->cc_cpu) + "×. " : std::string())
@@ -98,12 +87,12 @@ void write_fast_target(std::ostream& out, const std::vector<Graph_case>& rs)
 // Peak memory above the mesh at 1M vertices, smooth f.
 void write_memory_target(std::ostream& out, const std::vector<Graph_case>& rs)
 {
-  const Graph_case* m = find_result(rs, "torus", "smooth", 1000000);
+  const Graph_case* m = nearest_case(rs, "torus", "smooth", 1000000);
   if(m) {
     const double b = m->ours.at("peak_kb") * 1024 / double(m->n);
     out << "| memory: peak above the loaded mesh ≤ 250 bytes/vertex at 1M (smooth f) | torus " << fmt_n(m->n) << ": "
         << fmt(b) << " B/vertex";
-    const Graph_case* l = find_result(rs, "loop", "smooth", 1000000);
+    const Graph_case* l = nearest_case(rs, "loop", "smooth", 1000000);
     if(l) out << "; Loop " << fmt_n(l->n) << ": " << fmt(l->ours.at("peak_kb") * 1024 / double(l->n)) << " B/vertex";
     out << " | " << (b <= 250 ? "met" : "NOT met") << " |\n";
   }

@@ -18,8 +18,8 @@ std::set<std::string> parse_sections(const std::string& list)
   std::istringstream in(list);
   std::string s;
   while(std::getline(in, s, ','))
-    if(s == "graph" || s == "functions" || s == "frames") sections.insert(s);
-    else { std::cerr << "unknown section " << s << " (graph, functions, frames)\n"; std::exit(2); }
+    if(s == "graph" || s == "paths" || s == "functions" || s == "frames") sections.insert(s);
+    else { std::cerr << "unknown section " << s << " (graph, paths, functions, frames)\n"; std::exit(2); }
   return sections;
 }
 
@@ -57,7 +57,7 @@ Options parse_options(int argc, char** argv)
       std::cerr << "usage: " << argv[0]
                 << " [--quick] [--out DIR] [--data DIR] [--no-vtk] [--only SUBSTRING] [--max-n N] [--vtk-budget S]"
                    " [--incremental-budget S] [--mem-limit-gb G] [--max-L L]\n"
-                   "         [--sections graph,functions,frames] [--function-budget S] [--frames K]\n       "
+                   "         [--sections graph,paths,functions,frames] [--function-budget S] [--frames K]\n       "
                 << argv[0] << " --profile torus:N|loop:NAME:LEVELS|FILE [--function smooth|noisy|pruned] [--repeat K] [--profile-cc] [--parallel] [--child]\n";
       std::exit(2);
     }

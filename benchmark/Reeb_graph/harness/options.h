@@ -32,8 +32,11 @@ struct Options
   int repeats_small = 5, repeats_large = 3;
   std::size_t large_n = 200000;     // meshes with at least this many vertices are "large"
   double noise_saddle_ratio = 0.1;  // noisy f: target s / n
-  // the parts of the run: "graph" (the series above), "functions", "frames"
+  // the parts of the run: "graph" (the series above, with the paths), "paths" (only ours and
+  // the two paths on the meshes of the series), "functions", "frames"
   std::set<std::string> sections = {"graph", "functions", "frames"};
+  // --sections paths without graph: the graph series' meshes for the paths section only
+  bool only_paths() const { return sections.count("paths") && !sections.count("graph"); }
   double function_budget = 600;     // seconds for one scalar function (compute_reeb_graph comes on top)
   int frames = 16;                  // frames of the time-varying function
   std::string bundled_mesh = REEB_GRAPH_BUNDLED_MESH;   // the examples' genus-2 mesh
