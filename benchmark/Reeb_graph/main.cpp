@@ -20,6 +20,7 @@
 //                        [--sections graph,paths,functions,frames] [--function-budget S] [--frames K]
 //   reeb_graph_benchmark --profile SPEC [--function smooth|noisy|pruned] [--repeat K]
 //                        [--profile-cc] [--parallel] [--child]
+//                        [--contouring automatic|all_saddles|loop_saddles]
 //       runs only our builder (profile.cpp).
 
 #include "frames.h"

@@ -48,12 +48,19 @@ Mesh profile_mesh(const Options& o, std::string& name)
   return m;
 }
 
+CGAL::Reeb_graph_contouring contouring_of(const std::string& name)
+{
+  return name == "all_saddles" ? CGAL::Reeb_graph_contouring::all_saddles
+       : name == "loop_saddles" ? CGAL::Reeb_graph_contouring::loop_saddles : CGAL::Reeb_graph_contouring::automatic;
+}
+
 template <class ConcurrencyTag>
 void profile_builder(const Options& o, const Mesh& mesh, Scalar_map f)
 {
   for(int r = 0; r < o.profile_repeat; ++r) {
     const double t0 = now_seconds();
     CGAL::Reeb_graph_builder<Mesh, CGAL::Default, ConcurrencyTag> builder(mesh);
+    builder.set_contouring(contouring_of(o.profile_contouring));
     const double t1 = now_seconds();
     Graph rg;
     builder(f, rg);
@@ -76,8 +83,11 @@ void profile_builder(const Options& o, const Mesh& mesh, Scalar_map f)
     }
     const auto& st = builder.step_times();
     std::cout << "setup " << t1 - t0 << " order " << st.order << " classify " << st.classify << " trace " << st.trace
-              << " cut " << st.cut << " patches " << st.patches << " assemble " << st.assemble << " total " << t2 - t0
-              << " L " << builder.critical_contour_length() << " nodes " << num_vertices(rg) << std::endl;
+              << " cut " << st.cut << " patches " << st.patches << " assemble " << st.assemble << " sort " << st.sort
+              << " sweeps " << st.sweeps << " contour_tree " << st.contour_tree << " total " << t2 - t0 << " path "
+              << path_name(builder.contouring_used()) << " traced " << builder.number_of_traced_saddles() << "/"
+              << builder.number_of_saddles() << " L " << builder.critical_contour_length() << " nodes " << num_vertices(rg)
+              << std::endl;
   }
 }
 
@@ -125,10 +135,13 @@ int run_profile(const Options& o)
   if(o.profile_child) {
     // As the benchmark measures it: a fresh process whose allocations fault their pages in.
     for(int r = 0; r < o.profile_repeat; ++r) {
-      Child_result res = run_in_child([&](Kv& kv) { job_ours(mesh, f, false, kv, false); }, 600, o.mem_limit_gb);
+      const CGAL::Reeb_graph_contouring contouring = contouring_of(o.profile_contouring);
+      Child_result res = run_in_child([&](Kv& kv) { job_ours(mesh, f, false, kv, false, contouring); }, 600, o.mem_limit_gb);
       std::cout << "setup " << res.str("setup");
-      for(const char* k : {"order", "classify", "trace", "cut", "patches", "assemble"}) std::cout << " " << k << " " << res.str(k);
-      std::cout << " total " << res.str("seconds") << " L " << res.str("L") << " nodes " << res.str("nodes")
+      for(const char* k : {"order", "classify", "trace", "cut", "patches", "assemble", "sort", "sweeps", "contour_tree"})
+        std::cout << " " << k << " " << res.str(k);
+      std::cout << " total " << res.str("seconds") << " path " << res.str("path") << " traced " << res.str("traced_saddles")
+                << "/" << res.str("saddles") << " L " << res.str("L") << " nodes " << res.str("nodes")
                 << " page_faults " << res.str("page_faults") << " peak_kb " << res.str("peak_kb") << std::endl;
     }
   }

@@ -5,7 +5,8 @@
 
 Each sample's call stack (recorded with --call-graph dwarf, inlined frames included) is
 attributed to the step of the data flow whose function is the innermost one on the stack
-(setup, order, classify, trace, cut, patches, assemble); within each step the samples are
+(setup, order, classify, trace, cut, patches, assemble; on the loop-saddle path also sort,
+sweeps, contour_tree, and the graph of the cut pieces); within each step the samples are
 counted by the function that was running (the innermost frame that is not inlined, with the
 user function that caused it for kernel frames such as page faults). Samples outside the
 builder (mesh generation, the benchmark itself) are left out of the percentages.
@@ -23,7 +24,12 @@ STEPS = [
     ("trace", re.compile(r"trace_saddle_contours|follow_level|saddles_in_processing_order")),
     ("cut", re.compile(r"Contour_cutter<")),
     ("patches", re.compile(r"label_patches")),
-    ("assemble", re.compile(r"Reeb_graph_assembler<")),
+    ("assemble", re.compile(r"Reeb_graph_assembler<|glue_contour_trees|build_loop_saddle_graph")),
+    # the loop-saddle path's own steps
+    ("sort", re.compile(r"sort_in_vertex_order|vertices_in_order")),
+    ("sweeps", re.compile(r"sweep_merge_tree|numbered_vertex_adjacency|is_settled|saddle_sectors|Saddle_sweep_visitor")),
+    ("contour_tree", re.compile(r"merge_join_split_trees")),
+    ("patches (cut graph)", re.compile(r"Cut_graph_maker<")),
     ("builder (other)", re.compile(r"Reeb_graph_builder<.*>::operator\(\)")),
 ]
 ORDER = [s for s, _ in STEPS]

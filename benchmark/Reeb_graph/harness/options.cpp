@@ -23,6 +23,13 @@ std::set<std::string> parse_sections(const std::string& list)
   return sections;
 }
 
+std::string parse_contouring(const std::string& name)
+{
+  if(name == "automatic" || name == "all_saddles" || name == "loop_saddles") return name;
+  std::cerr << "unknown contouring " << name << " (automatic, all_saddles, loop_saddles)\n";
+  std::exit(2);
+}
+
 } // namespace
 
 Options parse_options(int argc, char** argv)
@@ -50,6 +57,7 @@ Options parse_options(int argc, char** argv)
     else if(a == "--profile-cc") opt.profile_cc = true;
     else if(a == "--parallel") opt.profile_parallel = true;
     else if(a == "--child") opt.profile_child = true;
+    else if(a == "--contouring") opt.profile_contouring = parse_contouring(value());
     else if(a == "--sections") opt.sections = parse_sections(value());
     else if(a == "--function-budget") opt.function_budget = std::atof(value().c_str());
     else if(a == "--frames") opt.frames = std::max(1, std::atoi(value().c_str()));
@@ -58,7 +66,8 @@ Options parse_options(int argc, char** argv)
                 << " [--quick] [--out DIR] [--data DIR] [--no-vtk] [--only SUBSTRING] [--max-n N] [--vtk-budget S]"
                    " [--incremental-budget S] [--mem-limit-gb G] [--max-L L]\n"
                    "         [--sections graph,paths,functions,frames] [--function-budget S] [--frames K]\n       "
-                << argv[0] << " --profile torus:N|loop:NAME:LEVELS|FILE [--function smooth|noisy|pruned] [--repeat K] [--profile-cc] [--parallel] [--child]\n";
+                << argv[0] << " --profile torus:N|loop:NAME:LEVELS|FILE [--function smooth|noisy|pruned] [--repeat K] [--profile-cc] [--parallel] [--child]\n"
+                   "         [--contouring automatic|all_saddles|loop_saddles]\n";
       std::exit(2);
     }
   }

@@ -47,6 +47,7 @@ struct Options
   bool profile_cc = false;
   bool profile_parallel = false;   // a builder with Parallel_if_available_tag
   bool profile_child = false;      // each repeat in a forked child, as the benchmark runs it
+  std::string profile_contouring = "automatic";   // or all_saddles, loop_saddles
 
   // Repeats of one configuration on a mesh of n vertices (before enough_runs() cuts them short).
   int repeats(std::size_t n) const { return n >= large_n ? repeats_large : repeats_small; }
