@@ -448,10 +448,11 @@ private:
     RGI::make_sweep_graph(base(), order, classes_, by_rank, rank, g);
     std::vector<RGI::Saddle_sweep> at_saddle(saddles_by_value_.size());
     RGI::Sweep_sets sets;
-    RGI::Merge_tree join = RGI::sweep_merge_tree<true>(g, sets,
-        RGI::Saddle_sweep_visitor<true, Cut_mesh, Order>(base(), order, g, classes_, has_border, at_saddle));
-    RGI::Merge_tree split = RGI::sweep_merge_tree<false>(g, sets,
-        RGI::Saddle_sweep_visitor<false, Cut_mesh, Order>(base(), order, g, classes_, has_border, at_saddle));
+    RGI::Merge_tree join, split;
+    RGI::sweep_merge_tree<true>(g, sets,
+        RGI::Saddle_sweep_visitor<true, Cut_mesh, Order>(base(), order, g, classes_, has_border, at_saddle), join);
+    RGI::sweep_merge_tree<false>(g, sets,
+        RGI::Saddle_sweep_visitor<false, Cut_mesh, Order>(base(), order, g, classes_, has_border, at_saddle), split);
     std::vector<std::size_t> traced;
     for(std::size_t i = 0; i < saddles_by_value_.size(); ++i)
       if(!RGI::is_settled(classes_[saddles_by_value_[i]], at_saddle[i])) traced.push_back(saddles_by_value_[i]);
@@ -460,8 +461,8 @@ private:
     lap(times_.trace);
     if(!traced.empty()) cut_along_loop_saddles(order, traced, rank, g, lap);
     if(!traced.empty()) {
-      join = RGI::sweep_merge_tree<true>(g, sets, RGI::No_sweep_visitor());
-      split = RGI::sweep_merge_tree<false>(g, sets, RGI::No_sweep_visitor());
+      RGI::sweep_merge_tree<true>(g, sets, RGI::No_sweep_visitor(), join);
+      RGI::sweep_merge_tree<false>(g, sets, RGI::No_sweep_visitor(), split);
       lap(times_.sweeps);
     }
     sets = RGI::Sweep_sets();
@@ -488,7 +489,7 @@ private:
   }
 
   // The nodes and arcs of the glued graph into `rg`; each arc is embedded through its lower
-  // node, the centroids of its vertices in four bins of value, and its upper node.
+  // node, the centroids of four quarters of its vertices, and its upper node.
   template <class Order, class ReebGraph>
   void build_loop_saddle_graph(const Reeb_graph_internal::Glued_graph& glued, const Order& order, ReebGraph& rg)
   {
@@ -502,31 +503,27 @@ private:
       const auto e = add_edge(a.lower, a.upper, rg).first;
       rg[e].patch = i;
       rg[e].embedding = arc_embedding(glued.nodes[a.lower], glued.nodes[a.upper],
-                                      glued.members.data() + a.first, glued.members.data() + a.last, order);
+                                      glued.members.data() + a.first, glued.members.data() + a.last);
       loop_arc_ends_.emplace_back(a.lower, a.upper);
     }
   }
 
   const Point_3& point(std::size_t v) const { return base().point(vertex_descriptor(typename Cut_mesh::size_type(v))); }
 
-  // `members`: the vertices of the arc, upward.
-  template <class Order>
+  // `members`: the vertices of the arc, upward, split into four quarters of (nearly) equal
+  // counts: no function value is read, and the bins follow where the vertices are.
   std::vector<Point_3> arc_embedding(std::size_t lower, std::size_t upper, const std::uint32_t* members,
-                                     const std::uint32_t* members_end, const Order& order)
+                                     const std::uint32_t* members_end)
   {
-    const int bins = 4;
+    const std::size_t bins = 4, count = std::size_t(members_end - members);
     std::vector<Point_3> poly;
     poly.reserve(bins + 2);
     poly.push_back(point(lower));
-    const double f0 = CGAL::to_double(order.value(lower)), f1 = CGAL::to_double(order.value(upper));
-    auto bin_of = [&](std::size_t v) {
-      const double t = (CGAL::to_double(order.value(v)) - f0) / (f1 - f0);
-      return t >= 0 ? (std::min)(int(t * bins), bins - 1) : 0;   // 0 for a NaN (f0 == f1) too
-    };
-    for(const std::uint32_t* k = members; k != members_end;) {
-      const int b = bin_of(*k);
+    for(std::size_t b = 0; b < bins; ++b) {
+      const std::uint32_t *first = members + b * count / bins, *last = members + (b + 1) * count / bins;
+      if(first == last) continue;
       bin_.clear();
-      for(; k != members_end && bin_of(*k) == b; ++k) bin_.push_back(point(*k));
+      for(const std::uint32_t* k = first; k != last; ++k) bin_.push_back(point(*k));
       poly.push_back(traits_.construct_barycenter_object()(bin_));
     }
     poly.push_back(point(upper));

@@ -258,8 +258,9 @@ inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_a
   node_of_vertex.assign(n, none);
   std::vector<std::uint32_t> node_number(n, no_node);
   for(std::uint32_t r = 0; r < n; ++r) {
+    if(!is_node(r)) continue;
     const std::uint32_t v = by_rank[r];
-    if(classes[v].isolated || !is_node(r)) continue;
+    if(classes[v].isolated) continue;
     if(classes[v].type == Critical_point_type::regular) {
       std::ostringstream os;
       os << "internal error: vertex " << v << " is regular but a node of the glued graph";

@@ -184,11 +184,11 @@ struct Sweep_sets
 // distinct components of its swept neighbours are found; their tops become its children and
 // they join v. The visitor is told before (the roots, and `find` for any swept node) and after
 // (the root of the joined component). Most nodes meet one component, through one neighbour.
+// The tree goes into `t`, whose memory is reused.
 template <bool upward, class Visitor>
-Merge_tree sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& visit)
+void sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& visit, Merge_tree& t)
 {
   const std::uint32_t n = g.input_size();
-  Merge_tree t;
   t.nodes.assign(g.size(), {no_node, 0, 0});
   sets.reset(g.size());
   auto find = [&sets](std::uint32_t x) { return sets.find(x); };
@@ -232,7 +232,6 @@ Merge_tree sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& vi
     sets.top[root] = v;
     visit.after_union(v, root);
   });
-  return t;
 }
 
 } // namespace Reeb_graph_internal
