@@ -26,7 +26,7 @@ set(REEB_GRAPH_PYTHON_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/reeb_graph" CACHE 
 
 # NO_EXTRAS: no link-time optimization (it would compile the CGAL code a second time at link).
 pybind11_add_module(_reeb_graph NO_EXTRAS
-  src/module.cpp src/mesh_arrays.cpp src/read_mesh.cpp src/scalar_functions.cpp src/reeb_graph_computation.cpp)
+  src/module.cpp src/mesh_arrays.cpp src/build_mesh.cpp src/read_mesh.cpp src/scalar_functions.cpp src/reeb_graph_computation.cpp)
 target_link_libraries(_reeb_graph PRIVATE Reeb_graph)
 set_target_properties(_reeb_graph PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${REEB_GRAPH_PYTHON_OUTPUT_DIR}")
 

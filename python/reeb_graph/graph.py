@@ -52,7 +52,10 @@ class ReebGraph:
     traced_contours: int = 0               #: critical contours traced (loops and border arcs)
     removed_features: int = 0              #: branches and loops removed by the persistence simplification
     simplification_threshold: float = 0.0  #: the absolute persistence threshold used (0: none)
-    seconds: Dict[str, float] = field(default_factory=dict)  #: time of each C++ step, and "total"
+    #: wall-clock seconds: "input" (the arrays checked and copied), "build_mesh", the steps of the
+    #: C++ builder ("order", "classify", "trace", "cut", "patches", "assemble") and their sum
+    #: "total", then "vertex_arc"
+    seconds: Dict[str, float] = field(default_factory=dict)
 
     def __repr__(self):
         counts = {t: int(np.count_nonzero(self.nodes.type == t)) for t in NODE_TYPES[:3]}

@@ -33,6 +33,10 @@ py::array_t<double> eigenfunction(const py::handle& V, const py::handle& F, long
 py::dict compute(const py::handle& V, const py::handle& F, const py::handle& f, double persistence,
                  bool persistence_percent, const std::string& contouring, bool with_segmentation);
 
+// build_mesh.cpp, for the tests: whether the mesh built from (V, F) passes
+// CGAL::is_valid_polygon_mesh() (every halfedge link consistent).
+bool built_mesh_is_valid(const py::handle& V, const py::handle& F);
+
 } // namespace reeb_graph_python
 
 #endif

@@ -59,45 +59,16 @@ py::array integer_array(const py::handle& object, const char* name)
 typedef py::array_t<double, py::array::c_style | py::array::forcecast> Double_array;
 typedef py::array_t<std::int64_t, py::array::c_style | py::array::forcecast> Index_array;
 
-std::size_t checked_index(std::int64_t i, std::size_t n, const std::string& where)
+// The index i, or the error naming where it was found (e.g. "F[3, 1] = -1 is not a vertex index").
+template <class Where>
+std::size_t checked_index(std::int64_t i, std::size_t n, const Where& where)
 {
   if(i < 0 || std::uint64_t(i) >= n) {
     std::ostringstream os;
-    os << where << " = " << i << " is not a vertex index (V has " << n << " rows)";
+    os << where() << " = " << i << " is not a vertex index (V has " << n << " rows)";
     fail(os.str());
   }
   return std::size_t(i);
-}
-
-// Why Surface_mesh::add_face() refused face j: the first of its edges already used in the same
-// direction or by two faces, else a vertex whose faces would not form one fan.
-std::string rejected_face_message(const Mesh_arrays& arrays, std::size_t j)
-{
-  const std::size_t* face = &arrays.faces[3 * j];
-  std::ostringstream os;
-  os << "face " << j << " (vertices " << face[0] << ", " << face[1] << ", " << face[2] << ") cannot be added: ";
-  for(int k = 0; k < 3; ++k) {
-    const std::size_t u = face[k], v = face[(k + 1) % 3];
-    std::size_t faces_at_edge = 0;
-    for(std::size_t i = 0; i < j; ++i) {
-      const std::size_t* g = &arrays.faces[3 * i];
-      for(int l = 0; l < 3; ++l) {
-        const std::size_t a = g[l], b = g[(l + 1) % 3];
-        if(a == u && b == v) {
-          os << "face " << i << " has the same edge from vertex " << u << " to vertex " << v
-             << " (the faces are not consistently oriented, or the edge is non-manifold)";
-          return os.str();
-        }
-        if(a == v && b == u) ++faces_at_edge;
-      }
-    }
-    if(faces_at_edge > 1) {
-      os << "the edge between vertices " << u << " and " << v << " would have more than two faces (non-manifold edge)";
-      return os.str();
-    }
-  }
-  os << "one of its vertices would be non-manifold (its faces would not form a single fan)";
-  return os.str();
 }
 
 } // namespace
@@ -131,30 +102,10 @@ Mesh_arrays mesh_arrays_from_numpy(const py::handle& V_object, const py::handle&
   const std::int64_t* f = faces.data();
   for(std::size_t j = 0; j < m; ++j)
     for(int k = 0; k < 3; ++k)
-      arrays.faces[3 * j + k] =
-          checked_index(f[3 * j + k], n, "F[" + std::to_string(j) + ", " + std::to_string(k) + "]");
+      arrays.faces[3 * j + k] = checked_index(f[3 * j + k], n, [j, k] {
+        return "F[" + std::to_string(j) + ", " + std::to_string(k) + "]";
+      });
   return arrays;
-}
-
-Mesh build_mesh(const Mesh_arrays& arrays)
-{
-  const std::size_t n = arrays.number_of_vertices(), m = arrays.faces.size() / 3;
-  Mesh mesh;
-  mesh.reserve(Mesh::size_type(n), Mesh::size_type(3 * m / 2 + 3), Mesh::size_type(m));
-  for(std::size_t i = 0; i < n; ++i)
-    mesh.add_vertex(Point(arrays.points[3 * i], arrays.points[3 * i + 1], arrays.points[3 * i + 2]));
-  for(std::size_t j = 0; j < m; ++j) {
-    const std::size_t* face = &arrays.faces[3 * j];
-    if(face[0] == face[1] || face[1] == face[2] || face[0] == face[2]) {
-      std::ostringstream os;
-      os << "face " << j << " (vertices " << face[0] << ", " << face[1] << ", " << face[2] << ") uses a vertex twice";
-      fail(os.str());
-    }
-    if(mesh.add_face(Vertex(Mesh::size_type(face[0])), Vertex(Mesh::size_type(face[1])),
-                     Vertex(Mesh::size_type(face[2]))) == Mesh::null_face())
-      fail(rejected_face_message(arrays, j));
-  }
-  return mesh;
 }
 
 std::vector<double> values_from_numpy(const py::handle& object, std::size_t n, const char* name)
@@ -175,7 +126,7 @@ std::vector<std::size_t> vertex_indices_from_numpy(const py::handle& object, std
   const Index_array indices = Index_array::ensure(a);
   std::vector<std::size_t> out(std::size_t(indices.size()));
   for(std::size_t i = 0; i < out.size(); ++i)
-    out[i] = checked_index(indices.data()[i], n, std::string(name) + "[" + std::to_string(i) + "]");
+    out[i] = checked_index(indices.data()[i], n, [name, i] { return std::string(name) + "[" + std::to_string(i) + "]"; });
   return out;
 }
 

@@ -28,9 +28,9 @@ struct Mesh_arrays
 
 Mesh_arrays mesh_arrays_from_numpy(const py::handle& V, const py::handle& F);
 
-// The mesh with vertex i at row i of V and face j at row j of F. Throws when a face cannot be
-// added (an edge used twice in the same direction, more than two faces at an edge, a vertex
-// whose faces do not form one fan).
+// build_mesh.cpp: the mesh with vertex i at row i of V and face j at row j of F. Throws when
+// the faces are not an oriented manifold: a face using a vertex twice, an edge with two faces
+// in the same direction or with more than two faces, a vertex on the border of several fans.
 Mesh build_mesh(const Mesh_arrays& arrays);
 
 // One finite real value per vertex, e.g. the scalar function f.

@@ -26,6 +26,7 @@ PYBIND11_MODULE(_reeb_graph, m)
         py::arg("mass"));
   m.def("compute", &rgp::compute, py::arg("V"), py::arg("F"), py::arg("f"), py::arg("persistence"),
         py::arg("persistence_percent"), py::arg("contouring"), py::arg("with_segmentation"));
+  m.def("_built_mesh_is_valid", &rgp::built_mesh_is_valid, py::arg("V"), py::arg("F"));
 
 #if defined(REEB_GRAPH_HAS_SPECTRA)
   m.attr("has_spectra") = true;

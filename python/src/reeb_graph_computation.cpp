@@ -13,6 +13,7 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -45,7 +46,13 @@ struct Result
   std::size_t removed_features = 0;
   double simplification_threshold = 0;
   CGAL::Reeb_graph_step_times times;
+  double mesh_seconds = 0, vertex_arc_seconds = 0;   // around the builder's steps
 };
+
+double seconds_since(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 // After simplify_reeb_graph(): the vertices of the arcs map through new_patch_of_old; the
 // vertex of a removed node lies in the arc its node was merged into, the new arc of any of
@@ -83,8 +90,10 @@ Result compute_graph(const Mesh& mesh, const std::vector<double>& f, CGAL::Reeb_
   builder(boost::make_iterator_property_map(f.begin(), get(boost::vertex_index, mesh)), r.graph);
   r.times = builder.step_times();
   r.traced_contours = builder.number_of_critical_contours();
+  const auto start = std::chrono::steady_clock::now();
   r.vertex_arc.resize(mesh.number_of_vertices());
   for(std::size_t i = 0; i < r.vertex_arc.size(); ++i) r.vertex_arc[i] = as_index(builder.arc_of_vertex(i));
+  r.vertex_arc_seconds = seconds_since(start);
   if(with_segmentation) {
     r.segmentation.emplace();
     r.segmentation->assign(builder, num_edges(r.graph));
@@ -173,9 +182,15 @@ py::dict segmentation_to_numpy(const Segmentation& s)
   return d;
 }
 
-py::dict times_to_dict(const CGAL::Reeb_graph_step_times& t)
+// The builder's steps ("total" is their sum, the time of the C++ computation of the graph),
+// and the steps of this module around it.
+py::dict times_to_dict(const Result& r, double input_seconds)
 {
+  const CGAL::Reeb_graph_step_times& t = r.times;
   py::dict d;
+  d["input"] = input_seconds;
+  d["build_mesh"] = r.mesh_seconds;
+  d["vertex_arc"] = r.vertex_arc_seconds;
   d["order"] = t.order;
   d["classify"] = t.classify;
   d["trace"] = t.trace;
@@ -191,16 +206,21 @@ py::dict times_to_dict(const CGAL::Reeb_graph_step_times& t)
 py::dict compute(const py::handle& V, const py::handle& F, const py::handle& f, double persistence,
                  bool persistence_percent, const std::string& contouring_name, bool with_segmentation)
 {
+  const auto start = std::chrono::steady_clock::now();
   const Mesh_arrays arrays = mesh_arrays_from_numpy(V, F);
   const std::vector<double> values = values_from_numpy(f, arrays.number_of_vertices(), "f");
+  const double input_seconds = seconds_since(start);
   const CGAL::Reeb_graph_contouring contouring = contouring_named(contouring_name);
   if(std::isnan(persistence) || std::isinf(persistence))
     throw CGAL::Reeb_graph_error("persistence must be a finite number, not " + std::to_string(persistence));
   std::optional<Result> r;
   {
     py::gil_scoped_release release;
+    const auto mesh_start = std::chrono::steady_clock::now();
     const Mesh mesh = build_mesh(arrays);
+    const double mesh_seconds = seconds_since(mesh_start);
     r.emplace(compute_graph(mesh, values, contouring, persistence, persistence_percent, with_segmentation));
+    r->mesh_seconds = mesh_seconds;
   }
   py::dict d;
   d["nodes"] = nodes_to_numpy(r->graph);
@@ -211,7 +231,7 @@ py::dict compute(const py::handle& V, const py::handle& F, const py::handle& f, 
   d["traced_contours"] = r->traced_contours;
   d["removed_features"] = r->removed_features;
   d["simplification_threshold"] = r->simplification_threshold;
-  d["seconds"] = times_to_dict(r->times);
+  d["seconds"] = times_to_dict(*r, input_seconds);
   if(r->segmentation) d["segmentation"] = segmentation_to_numpy(*r->segmentation);
   return d;
 }

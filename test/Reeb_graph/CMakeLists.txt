@@ -30,3 +30,26 @@ if(REEB_GRAPH_BUILD_EXAMPLES)
       "removed 0 minima and 0 maxima.*reeb graph: 6 nodes, 7 arcs, 2 loops")
   endif()
 endif()
+
+# `cmake --install` into a prefix in the build tree, then a project outside this one built
+# against it with find_package(Reeb_graph) and run (one small program: one CGAL compilation).
+set(reeb_graph_expect_spectra 0)
+if(TARGET Spectra::Spectra)
+  set(reeb_graph_expect_spectra 1)
+endif()
+set(reeb_graph_expect_tbb 0)
+if(TARGET TBB::tbb)
+  set(reeb_graph_expect_tbb 1)
+endif()
+set(reeb_graph_expect_tool 0)
+if(TARGET reeb_graph)
+  set(reeb_graph_expect_tool 1)
+endif()
+add_test(NAME install_and_find_package
+         COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/find_package
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/find_package
+                 -DEXPECT_SPECTRA=${reeb_graph_expect_spectra} -DEXPECT_TBB=${reeb_graph_expect_tbb}
+                 -DEXPECT_TOOL=${reeb_graph_expect_tool} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/find_package/run_find_package_test.cmake)
