@@ -11,6 +11,9 @@
 # Environment: REEB_GRAPH_JOBS=N (build and test jobs, default nproc), REEB_GRAPH_SANITIZE_BUILD
 # (the build directory, default build-asan), REEB_GRAPH_SANITIZE_FLAGS (extra compiler flags).
 #
+# The Python module is not built here: an ASan extension needs the sanitizer runtime preloaded
+# into the Python interpreter; the normal build (scripts/test.sh) tests it.
+#
 # Build type Debug with -O1 -g1: CGAL's assertions stay on, the code is fast enough for the
 # tests, and line tables are enough for the stack traces. REEB_GRAPH_QUICK=1 makes the slowest
 # tests (test_reeb_graph, test_reliability) use fewer random fields and smaller shared meshes.
@@ -45,7 +48,8 @@ sanitize="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-rec
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
       -DCMAKE_CXX_FLAGS="$sanitize -D_GLIBCXX_SANITIZE_VECTOR=1 ${REEB_GRAPH_SANITIZE_FLAGS:-}" \
       -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-      -DREEB_GRAPH_SANITIZE=OFF -DREEB_GRAPH_BUILD_TESTS=ON -DREEB_GRAPH_BUILD_EXAMPLES=ON >/dev/null
+      -DREEB_GRAPH_SANITIZE=OFF -DREEB_GRAPH_BUILD_TESTS=ON -DREEB_GRAPH_BUILD_EXAMPLES=ON \
+      -DREEB_GRAPH_BUILD_PYTHON=OFF >/dev/null
 select='.'
 if [ "$scope" = tests ]; then
   # the test programs by their ctest names (test_*), and the tool

@@ -28,13 +28,20 @@ def test_the_mesh_built_from_the_arrays_is_valid(name):
     assert rg._reeb_graph._built_mesh_is_valid(V, F)
 
 
-def assert_same_graph(g, j):
-    """g (the module's ReebGraph) equals j (the tool's JSON), node for node and arc for arc."""
+def assert_same_graph(g, j, exact_values=True):
+    """g (the module's ReebGraph) equals j (the tool's JSON), node for node and arc for arc. The
+    values are equal bit for bit, or (not `exact_values`, for the functions solved on the mesh)
+    to 1e-12: the tool's mesh, read from the file, orders its edges differently, which changes
+    the rounding of the sparse solvers."""
     nodes = j["nodes"]
     assert [n["id"] for n in nodes] == list(range(len(g.nodes)))
     np.testing.assert_array_equal(g.nodes.vertex, [n["vertex"] for n in nodes])
     np.testing.assert_array_equal(g.nodes.type, [n["type"] for n in nodes])
-    np.testing.assert_array_equal(g.nodes.value, [n["value"] for n in nodes])
+    values = [n["value"] for n in nodes]
+    if exact_values:
+        np.testing.assert_array_equal(g.nodes.value, values)
+    else:
+        np.testing.assert_allclose(g.nodes.value, values, rtol=1e-12, atol=1e-12 * np.ptp(values))
     np.testing.assert_array_equal(g.nodes.multiplicity, [n["multiplicity"] for n in nodes])
     np.testing.assert_array_equal(g.nodes.on_border, [n["on_border"] for n in nodes])
     np.testing.assert_array_equal(g.nodes.point, np.array([n["point"] for n in nodes]).reshape(-1, 3))
@@ -45,15 +52,17 @@ def assert_same_graph(g, j):
     assert g.loops == j["loops"]
 
 
-def assert_vertex_arcs_consistent(g, f):
-    """Nodes have no arc; every other vertex lies in an arc whose end values bound its value."""
+def assert_vertex_arcs_consistent(g, f, bounded=True):
+    """Nodes have no arc; every other vertex lies in an arc, whose end values bound its value
+    (`bounded`; not after a simplification, which merges a branch into the arc across its saddle)."""
     node_vertices = set(g.nodes.vertex.tolist())
     assert all(g.vertex_arc[v] == -1 for v in node_vertices)
     others = np.setdiff1d(np.arange(len(f)), g.nodes.vertex)
     arc = g.vertex_arc[others]
     assert np.all((arc >= 0) & (arc < len(g.arcs)))
-    low, high = g.nodes.value[g.arcs.source[arc]], g.nodes.value[g.arcs.target[arc]]
-    assert np.all((low <= f[others]) & (f[others] <= high))
+    if bounded:
+        low, high = g.nodes.value[g.arcs.source[arc]], g.nodes.value[g.arcs.target[arc]]
+        assert np.all((low <= f[others]) & (f[others] <= high))
 
 
 @pytest.mark.parametrize("direction", DIRECTIONS)
@@ -99,16 +108,19 @@ def test_function_graph_is_the_cpp_graph(name, spec, function, tool_graph):
     V, F = ALL[name]()
     f = function(V, F)
     assert f.shape == (len(V),) and f.dtype == np.float64
-    assert_same_graph(rg.compute(V, F, f), tool_graph(V, F, spec))
+    assert_same_graph(rg.compute(V, F, f), tool_graph(V, F, spec), exact_values=False)
 
 
 @pytest.mark.skipif(not rg.HAS_SPECTRA, reason="the module was built without Spectra")
 @pytest.mark.parametrize("spec,options", [("eigen:1", {}), ("eigen:3:standard", {"generalized": False}),
                                           ("eigen:2:mixed_voronoi", {"mass": "mixed_voronoi"})])
 def test_eigenfunction_graph_is_the_cpp_graph(spec, options, tool_graph):
-    V, F = meshes.torus(24, 12)
+    # an asymmetric mesh: simple eigenvalues, and an entry of largest magnitude that fixes the sign
+    V, F = meshes.genus(2)
+    V = V + 0.05 * np.random.default_rng(3).uniform(-1, 1, V.shape)
     k = int(spec.split(":")[1])
-    assert_same_graph(rg.compute(V, F, rg.eigenfunction(V, F, k, **options)), tool_graph(V, F, spec))
+    assert_same_graph(rg.compute(V, F, rg.eigenfunction(V, F, k, **options)), tool_graph(V, F, spec),
+                      exact_values=False)
 
 
 def noisy_torus():
@@ -127,7 +139,7 @@ def test_persistence_gives_the_cpp_simplified_graph(tool_graph, tmp_path):
     scalars = tmp_path / "f.txt"
     scalars.write_text("".join(f"{x!r}\n" for x in f.tolist()))
     assert_same_graph(g, tool_graph(V, F, "height:1,0,0", "--scalars", str(scalars), "--persistence", "5%"))
-    assert_vertex_arcs_consistent(g, f)
+    assert_vertex_arcs_consistent(g, f, bounded=False)
     absolute = rg.compute(V, F, f, persistence=g.simplification_threshold)
     np.testing.assert_array_equal(absolute.vertex_arc, g.vertex_arc)
     unchanged = rg.compute(V, F, f, persistence=0)
@@ -195,17 +207,16 @@ def test_isolated_vertices_belong_to_no_arc():
 
 
 def test_the_gil_is_released_during_the_computation():
-    """Another Python thread keeps running while compute() works: its longest pause is much
-    shorter than the C++ computation."""
-    V, F = meshes.torus(600, 300)
+    """Another Python thread keeps running while segmentation() works on a 500k-vertex torus:
+    its longest pause is a small part of the call (it would be most of it with the GIL held:
+    the arrays are checked and copied in a few percent of the call)."""
+    V, F = meshes.torus(1000, 500)
     f = rg.height(V, F, DIRECTIONS[0])
-    result = {}
-    worker = threading.Thread(target=lambda: result.setdefault("g", rg.segmentation(V, F, f)))
+    worker = threading.Thread(target=rg.segmentation, args=(V, F, f))
     ticks = [time.perf_counter()]
     worker.start()
     while worker.is_alive():
         ticks.append(time.perf_counter())
     worker.join()
-    cpp_seconds = result["g"].graph.seconds["total"]
-    assert cpp_seconds > 0.05, "the mesh is too small to tell"
-    assert max(np.diff(ticks)) < 0.5 * cpp_seconds
+    call = ticks[-1] - ticks[0]
+    assert max(np.diff(ticks)) < 0.35 * call, f"the other thread paused {max(np.diff(ticks)):.3f} s of {call:.3f} s"
