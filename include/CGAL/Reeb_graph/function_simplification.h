@@ -256,7 +256,7 @@ simplify_scalar_function(const TriangleMesh& tm, VertexScalarMap f, VertexValueM
   }
   keyed = {};
   const RF::Vertex_adjacency adj =
-      RF::numbered_vertex_adjacency(tm, [&](auto v) { return rank[static_cast<std::size_t>(get(vim, v))]; }, n);
+      Reeb_graph_internal::numbered_vertex_adjacency(tm, [&](auto v) { return rank[static_cast<std::size_t>(get(vim, v))]; }, n);
   rank = {};
   const RF::Sweep_order<decltype(less)> up{h, id, less, true}, down{h, id, less, false};
   Scalar_function_simplification result;
