@@ -99,6 +99,7 @@ def _graph_of(d):
                   multiplicity=n["multiplicity"], on_border=n["on_border"], point=n["point"])
     return ReebGraph(nodes=nodes, arcs=Arcs(source=a["source"], target=a["target"], embedding=a["embedding"]),
                      vertex_arc=d["vertex_arc"], loops=d["loops"], contouring=d["contouring"],
+                     contouring_used=d["contouring_used"], traced_saddles=d["traced_saddles"],
                      traced_contours=d["traced_contours"], removed_features=d["removed_features"],
                      simplification_threshold=d["simplification_threshold"], seconds=d["seconds"])
 
@@ -109,14 +110,18 @@ def compute(V, F, f, *, persistence=None, contouring="automatic"):
     ``persistence``: if given, the graph is simplified (``CGAL::simplify_reeb_graph()``): the
     branches and loops of persistence below it are removed, an absolute value or a percentage of
     the value range such as ``"5%"``; ``vertex_arc`` follows the simplified arcs.
-    ``contouring``: which saddles are traced, "automatic", "all_saddles" or "loop_saddles"
-    (``CGAL::Reeb_graph_contouring``; the same graph in every case).
+    ``contouring``: which saddles are traced, "automatic" (the cheaper path), "all_saddles" or
+    "loop_saddles" (``CGAL::Reeb_graph_contouring``): the same nodes, arcs and vertex_arc, only
+    the arc embeddings differ; ``contouring_used`` tells the path taken.
     """
     return _graph_of(_run(V, F, f, persistence, contouring, False))
 
 
 def segmentation(V, F, f, *, persistence=None, contouring="automatic"):
-    """The graph of :func:`compute` with the segmentation of the mesh into its arcs' patches."""
+    """The graph of :func:`compute` with the segmentation of the mesh into its arcs' patches.
+
+    The segmentation traces every saddle: "automatic" then takes the all-saddle path.
+    """
     d = _run(V, F, f, persistence, contouring, True)
     s = d["segmentation"]
     loops = [CriticalLoop(saddle=l["saddle"], closed=l["closed"], polyline=l["polyline"],

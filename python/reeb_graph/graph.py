@@ -49,6 +49,8 @@ class ReebGraph:
     vertex_arc: np.ndarray    #: int64, one arc id per vertex of the mesh, -1 for nodes
     loops: int                #: number of independent cycles: arcs - nodes + components
     contouring: str = "automatic"          #: the contouring asked for
+    contouring_used: str = "all_saddles"   #: the path taken: "all_saddles" or "loop_saddles"
+    traced_saddles: int = 0                #: saddles whose contours were traced
     traced_contours: int = 0               #: critical contours traced (loops and border arcs)
     removed_features: int = 0              #: branches and loops removed by the persistence simplification
     simplification_threshold: float = 0.0  #: the absolute persistence threshold used (0: none)

@@ -34,6 +34,15 @@ CGAL::Reeb_graph_contouring contouring_named(const std::string& name)
   throw CGAL::Reeb_graph_error("contouring must be 'automatic', 'all_saddles' or 'loop_saddles', not '" + name + "'");
 }
 
+const char* name_of(CGAL::Reeb_graph_contouring c)
+{
+  switch(c) {
+    case CGAL::Reeb_graph_contouring::all_saddles: return "all_saddles";
+    case CGAL::Reeb_graph_contouring::loop_saddles: return "loop_saddles";
+    default: return "automatic";
+  }
+}
+
 std::int64_t as_index(std::size_t i) { return i == CGAL::no_reeb_arc ? -1 : std::int64_t(i); }
 
 // What the computation gives, in plain C++ containers (filled without the GIL).
@@ -42,7 +51,8 @@ struct Result
   Graph graph;
   std::vector<std::int64_t> vertex_arc;
   std::optional<Segmentation> segmentation;
-  std::size_t traced_contours = 0;
+  CGAL::Reeb_graph_contouring contouring_used = CGAL::Reeb_graph_contouring::automatic;
+  std::size_t traced_saddles = 0, traced_contours = 0;
   std::size_t removed_features = 0;
   double simplification_threshold = 0;
   CGAL::Reeb_graph_step_times times;
@@ -86,9 +96,15 @@ Result compute_graph(const Mesh& mesh, const std::vector<double>& f, CGAL::Reeb_
                      double persistence, bool percent, bool with_segmentation)
 {
   Result r;
-  Builder builder(mesh, CGAL::parameters::contouring(contouring));
+  Builder builder(mesh);
+  // as compute_reeb_graph(): the segmentation traces every saddle anyway, the graph then comes
+  // from the same contours
+  builder.set_contouring(with_segmentation && contouring == CGAL::Reeb_graph_contouring::automatic
+                         ? CGAL::Reeb_graph_contouring::all_saddles : contouring);
   builder(boost::make_iterator_property_map(f.begin(), get(boost::vertex_index, mesh)), r.graph);
   r.times = builder.step_times();
+  r.contouring_used = builder.contouring_used();
+  r.traced_saddles = builder.number_of_traced_saddles();
   r.traced_contours = builder.number_of_critical_contours();
   const auto start = std::chrono::steady_clock::now();
   r.vertex_arc.resize(mesh.number_of_vertices());
@@ -228,6 +244,8 @@ py::dict compute(const py::handle& V, const py::handle& F, const py::handle& f, 
   d["vertex_arc"] = indices_to_numpy(r->vertex_arc);
   d["loops"] = CGAL::number_of_loops(r->graph);
   d["contouring"] = contouring_name;
+  d["contouring_used"] = name_of(r->contouring_used);
+  d["traced_saddles"] = r->traced_saddles;
   d["traced_contours"] = r->traced_contours;
   d["removed_features"] = r->removed_features;
   d["simplification_threshold"] = r->simplification_threshold;

@@ -89,6 +89,33 @@ def test_loops_are_the_genus(name, contouring):
         assert g.contouring == contouring
 
 
+@pytest.mark.parametrize("name", sorted(ALL))
+def test_the_contourings_give_the_same_graph(name):
+    """loop_saddles and automatic give the nodes, arcs and vertex arcs of all_saddles, up to the
+    numbering of parallel arcs (the two paths may number the two arcs between two saddles either
+    way round: on the cylinder lying down they do)."""
+    V, F = ALL[name]()
+    f = rg.height(V, F, DIRECTIONS[1])
+    every = rg.compute(V, F, f, contouring="all_saddles")
+    saddles = np.count_nonzero(every.nodes.type == "saddle")
+    assert every.contouring_used == "all_saddles" and every.traced_saddles == saddles
+    for contouring in ("loop_saddles", "automatic"):
+        g = rg.compute(V, F, f, contouring=contouring)
+        assert g.contouring_used in ("all_saddles", "loop_saddles")
+        if contouring == "loop_saddles":
+            assert g.contouring_used == "loop_saddles" and g.traced_saddles <= saddles
+        for field in ("vertex", "type", "value", "multiplicity", "on_border"):
+            np.testing.assert_array_equal(getattr(g.nodes, field), getattr(every.nodes, field))
+        regular = every.vertex_arc >= 0
+        np.testing.assert_array_equal(g.vertex_arc >= 0, regular)
+        pairs = set(zip(g.vertex_arc[regular].tolist(), every.vertex_arc[regular].tolist()))
+        to_every = dict(pairs)
+        assert len(pairs) == len(to_every) == len(set(to_every.values())) == len(every.arcs)   # a bijection
+        for a, b in to_every.items():
+            assert (g.arcs.source[a], g.arcs.target[a]) == (every.arcs.source[b], every.arcs.target[b])
+    assert rg.segmentation(V, F, f).graph.contouring_used == "all_saddles"   # it traces every saddle
+
+
 def test_planar_domain_has_one_loop_per_hole():
     for holes in range(4):
         V, F = meshes.planar_domain(holes)
