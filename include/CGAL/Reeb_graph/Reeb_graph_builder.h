@@ -160,6 +160,11 @@ public:
   /// Sets which saddles the next computations trace (`Reeb_graph_contouring::automatic` by
   /// default: the cheaper path, from the number of saddles and a sample of their contours).
   void set_contouring(Reeb_graph_contouring c) { contouring_ = c; }
+  /// Sets how many bytes a cut along all the critical contours may take (by default, the memory
+  /// available when the builder was made). The all-saddle path, and the segmentation and
+  /// hierarchy after a computation by loop saddles, make such a cut: when the contours, once
+  /// traced, predict more, they throw `Reeb_graph_error` instead of exhausting the memory.
+  void set_cut_memory_limit(std::size_t bytes) { memory_limit_ = bytes; }
   /// The path the last computation took: `all_saddles` or `loop_saddles`.
   Reeb_graph_contouring contouring_used() const { return used_; }
   /// The number of saddles of the last computation (classified from their links).
@@ -440,15 +445,13 @@ private:
     }
     lap(times_.sort);
     RGI::Sweep_graph g;
-    g.rows = RGI::numbered_vertex_adjacency(base(), [&rank](vertex_descriptor v) { return rank[std::size_t(v)]; }, rank.size());
-    g.absent.resize(by_rank.size());
-    for(std::size_t r = 0; r < by_rank.size(); ++r) g.absent[r] = classes_[by_rank[r]].isolated;
+    RGI::make_sweep_graph(base(), order, classes_, by_rank, rank, g);
     std::vector<RGI::Saddle_sweep> at_saddle(saddles_by_value_.size());
-    std::vector<std::uint32_t> sets;
+    RGI::Sweep_sets sets;
     RGI::Merge_tree join = RGI::sweep_merge_tree<true>(g, sets,
-        RGI::Saddle_sweep_visitor<true, Cut_mesh, Order>(base(), order, classes_, by_rank, rank, has_border, at_saddle));
+        RGI::Saddle_sweep_visitor<true, Cut_mesh, Order>(base(), order, g, classes_, has_border, at_saddle));
     RGI::Merge_tree split = RGI::sweep_merge_tree<false>(g, sets,
-        RGI::Saddle_sweep_visitor<false, Cut_mesh, Order>(base(), order, classes_, by_rank, rank, has_border, at_saddle));
+        RGI::Saddle_sweep_visitor<false, Cut_mesh, Order>(base(), order, g, classes_, has_border, at_saddle));
     std::vector<std::size_t> traced;
     for(std::size_t i = 0; i < saddles_by_value_.size(); ++i)
       if(!RGI::is_settled(classes_[saddles_by_value_[i]], at_saddle[i])) traced.push_back(saddles_by_value_[i]);
@@ -461,12 +464,12 @@ private:
       split = RGI::sweep_merge_tree<false>(g, sets, RGI::No_sweep_visitor());
       lap(times_.sweeps);
     }
-    sets = {};
+    sets = RGI::Sweep_sets();
     const RGI::Contour_tree_arcs ct = RGI::merge_join_split_trees(g, join, split);
     join = {};
     split = {};
     lap(times_.contour_tree);
-    const RGI::Glued_graph glued = RGI::glue_contour_trees(g, ct, by_rank, classes_, loop_node_of_vertex_, loop_arc_of_vertex_);
+    const RGI::Glued_graph glued = RGI::glue_contour_trees(g, ct, classes_, loop_node_of_vertex_, loop_arc_of_vertex_);
     build_loop_saddle_graph(glued, order, rg);
     lap(times_.assemble);
   }
@@ -477,10 +480,10 @@ private:
   {
     Reeb_graph_internal::Contour_cutter<Traits, Order>(base(), order, traits_).cut_part(contours_, traced, part_);
     lap(times_.cut);
-    Reeb_graph_internal::label_patches(base(), part_, outside_);
+    Reeb_graph_internal::label_patches(part_);
     std::vector<char> is_traced(classes_.size(), 0);
     for(std::size_t s : traced) is_traced[s] = 1;
-    Reeb_graph_internal::Cut_graph_maker<Point_3>(base(), part_, outside_, is_traced, rank)(contours_, g);
+    Reeb_graph_internal::Cut_graph_maker<Point_3>(base(), part_, is_traced, rank)(contours_, g);
     lap(times_.patches);
   }
 
@@ -494,36 +497,37 @@ private:
       Reeb_graph_internal::fill_reeb_graph_node(rg[add_vertex(rg)], v, input_vertex_[v], classes_[v],
                                                 typename Traits::FT(order.value(v)), point(v));
     loop_arc_ends_.clear();
-    std::vector<std::size_t> members;
     for(std::size_t i = 0; i < glued.arcs.size(); ++i) {
       const auto& a = glued.arcs[i];
       const auto e = add_edge(a.lower, a.upper, rg).first;
       rg[e].patch = i;
-      members.clear();
-      members.assign(glued.members.begin() + a.first, glued.members.begin() + a.last);
-      rg[e].embedding = arc_embedding(glued.nodes[a.lower], glued.nodes[a.upper], members, order);
+      rg[e].embedding = arc_embedding(glued.nodes[a.lower], glued.nodes[a.upper],
+                                      glued.members.data() + a.first, glued.members.data() + a.last, order);
       loop_arc_ends_.emplace_back(a.lower, a.upper);
     }
   }
 
   const Point_3& point(std::size_t v) const { return base().point(vertex_descriptor(typename Cut_mesh::size_type(v))); }
 
+  // `members`: the vertices of the arc, upward.
   template <class Order>
-  std::vector<Point_3> arc_embedding(std::size_t lower, std::size_t upper, const std::vector<std::size_t>& members,
-                                     const Order& order) const
+  std::vector<Point_3> arc_embedding(std::size_t lower, std::size_t upper, const std::uint32_t* members,
+                                     const std::uint32_t* members_end, const Order& order)
   {
     const int bins = 4;
-    std::vector<Point_3> poly{point(lower)}, bin;
+    std::vector<Point_3> poly;
+    poly.reserve(bins + 2);
+    poly.push_back(point(lower));
     const double f0 = CGAL::to_double(order.value(lower)), f1 = CGAL::to_double(order.value(upper));
     auto bin_of = [&](std::size_t v) {
       const double t = (CGAL::to_double(order.value(v)) - f0) / (f1 - f0);
       return t >= 0 ? (std::min)(int(t * bins), bins - 1) : 0;   // 0 for a NaN (f0 == f1) too
     };
-    for(std::size_t k = 0; k < members.size();) {
-      const int b = bin_of(members[k]);
-      bin.clear();
-      for(; k < members.size() && bin_of(members[k]) == b; ++k) bin.push_back(point(members[k]));
-      poly.push_back(traits_.construct_barycenter_object()(bin));
+    for(const std::uint32_t* k = members; k != members_end;) {
+      const int b = bin_of(*k);
+      bin_.clear();
+      for(; k != members_end && bin_of(*k) == b; ++k) bin_.push_back(point(*k));
+      poly.push_back(traits_.construct_barycenter_object()(bin_));
     }
     poly.push_back(point(upper));
     return poly;
@@ -628,6 +632,7 @@ private:
   std::vector<std::uint32_t> loop_arc_of_vertex_;
   std::vector<std::pair<std::size_t, std::size_t> > loop_arc_ends_;
   mutable std::function<void(Reeb_graph_builder&)> complete_all_saddles_;
+  std::vector<Point_3> bin_;   // the points of one bin of an arc embedding
   std::vector<std::size_t> saddles_by_value_;
 };
 
