@@ -77,6 +77,15 @@ def test_height_graph_is_the_cpp_graph(name, direction, tool_graph):
     assert_vertex_arcs_consistent(g, f)
 
 
+@pytest.mark.parametrize("name", ["torus", "genus3", "two_holes", "cylinder"])
+@pytest.mark.parametrize("contouring,option", [("all_saddles", "all"), ("loop_saddles", "loop")])
+def test_each_contouring_gives_the_cpp_graph(name, contouring, option, tool_graph):
+    V, F = ALL[name]()
+    g = rg.compute(V, F, rg.height(V, F, DIRECTIONS[1]), contouring=contouring)
+    assert g.contouring_used == contouring
+    assert_same_graph(g, tool_graph(V, F, "height:" + ",".join(map(repr, DIRECTIONS[1])), "--contouring", option))
+
+
 @pytest.mark.parametrize("name", sorted(CLOSED))
 @pytest.mark.parametrize("contouring", rg.CONTOURINGS)
 def test_loops_are_the_genus(name, contouring):
