@@ -24,10 +24,11 @@
 namespace CGAL {
 namespace Reeb_graph_internal {
 
-// Measured by the benchmark ("paths" section): the loop-saddle path costs about as much as the
-// all-saddle path would if the contours crossed `loop_path_crossings_per_vertex` edges per
-// vertex (its sort, sweeps and contour trees against the tracing and cut of every crossing).
-constexpr double loop_path_crossings_per_vertex = 1.0;
+// Measured (the benchmark's section "paths"; real meshes with their height function): the
+// loop-saddle path costs about as much as the all-saddle path when the contours cross 0.2 to
+// 1 edge per vertex (lionstatue at 0.39: 1.2 times slower; igea at 0.17 and botijo at 0.42:
+// about as fast; stanford-bunny at 1.1: 1.7 times faster; the tori at 0.03: 5 times slower).
+constexpr double loop_path_crossings_per_vertex = 0.5;
 // The saddles whose contours are traced to estimate the length of all of them.
 constexpr std::size_t sampled_saddles = 32;
 
