@@ -28,6 +28,7 @@ namespace Reeb_graph_internal {
 // loop-saddle path costs about as much as the all-saddle path when the contours cross 0.2 to
 // 1 edge per vertex (lionstatue at 0.39: 1.2 times slower; igea at 0.17 and botijo at 0.42:
 // about as fast; stanford-bunny at 1.1: 1.7 times faster; the tori at 0.03: 5 times slower).
+// The choice switches at half a crossing per vertex.
 constexpr double loop_path_crossings_per_vertex = 0.5;
 // The saddles whose contours are traced to estimate the length of all of them.
 constexpr std::size_t sampled_saddles = 32;
