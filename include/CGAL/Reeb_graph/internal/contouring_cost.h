@@ -24,7 +24,7 @@
 namespace CGAL {
 namespace Reeb_graph_internal {
 
-// Measured (the benchmark's section "paths"; real meshes with their height function): the
+// Measured in-process (medians of 5; real meshes with the height function of the tool): the
 // loop-saddle path costs about as much as the all-saddle path when the contours cross 0.2 to
 // 1 edge per vertex (lionstatue at 0.39: 1.2 times slower; igea at 0.17 and botijo at 0.42:
 // about as fast; stanford-bunny at 1.1: 1.7 times faster; the tori at 0.03: 5 times slower).
