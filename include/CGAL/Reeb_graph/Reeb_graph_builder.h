@@ -423,6 +423,9 @@ private:
         part_, patches, order, classes_, contours_, input_vertex_, traits_)(rg);
     lap(times_.assemble);
     make_whole_cut_ = [order_ptr](const Reeb_graph_builder& b) {
+      // The cut of the whole mesh comes on top of that of the part: what is left now must hold it.
+      Reeb_graph_internal::check_cut_fits_in_memory(b.critical_contour_length(), b.contours_.size(),
+                                                    (std::min)(b.memory_limit_, Reeb_graph_internal::available_memory()));
       Reeb_graph_internal::Contour_cutter<Traits, Order>(b.base(), *order_ptr, b.traits_).cut_whole_mesh(b.contours_, b.whole_);
       Reeb_graph_internal::copy_patch_labels(b.part_, b.outside_, b.whole_);
     };

@@ -71,8 +71,9 @@ inline std::size_t available_memory()
   return (std::numeric_limits<std::size_t>::max)();
 }
 
-// Measured (noisy tori, igea with noise): the cut of the part around the contours takes about
-// this many bytes per crossing (its vertices, edges, faces, their properties and the crossings).
+// The cut of the part around the contours takes about this many bytes per crossing (its
+// vertices, edges, faces, their properties and the crossings): measured 216 on the noisy torus of
+// 100k vertices (5.6M crossings, 1.25 GB at the peak of the all-saddle path).
 constexpr double cut_bytes_per_crossing = 250;
 
 // Throws, before a cut along all the critical contours is made, when `crossings` of them would
