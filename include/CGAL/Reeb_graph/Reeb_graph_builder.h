@@ -496,10 +496,12 @@ private:
   template <class Order, class ReebGraph>
   void build_loop_saddle_graph(const Reeb_graph_internal::Glued_graph& glued, const Order& order, ReebGraph& rg)
   {
-    rg.clear();
-    for(std::size_t v : glued.nodes)
-      Reeb_graph_internal::fill_reeb_graph_node(rg[add_vertex(rg)], v, input_vertex_[v], classes_[v],
-                                                typename Traits::FT(order.value(v)), point(v));
+    ReebGraph(glued.nodes.size()).swap(rg);   // all the nodes at once
+    for(std::size_t i = 0; i < glued.nodes.size(); ++i) {
+      const std::size_t v = glued.nodes[i];
+      Reeb_graph_internal::fill_reeb_graph_node(rg[typename boost::graph_traits<ReebGraph>::vertex_descriptor(i)], v,
+                                                input_vertex_[v], classes_[v], typename Traits::FT(order.value(v)), point(v));
+    }
     loop_arc_ends_.clear();
     for(std::size_t i = 0; i < glued.arcs.size(); ++i) {
       const auto& a = glued.arcs[i];
