@@ -432,9 +432,18 @@ private:
   }
 
   // The loop-saddle path: sort, sweep, trace and cut the loop saddles only, sweep the cut
-  // surface, merge its join and split trees into contour trees and glue them.
+  // surface, merge its join and split trees into contour trees and glue them. What the graph
+  // does not need is freed before the graph is made.
   template <class Order, class ReebGraph>
   void loop_saddle_graph(const Order& order, ReebGraph& rg, Stopwatch& lap)
+  {
+    const Reeb_graph_internal::Glued_graph glued = glued_contour_trees(order, lap);
+    build_loop_saddle_graph(glued, order, rg);
+    lap(times_.assemble);
+  }
+
+  template <class Order>
+  Reeb_graph_internal::Glued_graph glued_contour_trees(const Order& order, Stopwatch& lap)
   {
     namespace RGI = Reeb_graph_internal;
     const std::vector<std::uint32_t> by_rank = RGI::vertices_in_order(order);
@@ -462,20 +471,18 @@ private:
     lap(times_.sweeps);
     trace_contours(order, traced);
     lap(times_.trace);
-    if(!traced.empty()) cut_along_loop_saddles(order, traced, rank, g, lap);
     if(!traced.empty()) {
+      cut_along_loop_saddles(order, traced, rank, g, lap);
       RGI::sweep_merge_tree<true>(g, sets, RGI::No_sweep_visitor(), join);
       RGI::sweep_merge_tree<false>(g, sets, RGI::No_sweep_visitor(), split);
       lap(times_.sweeps);
     }
     sets = RGI::Sweep_sets();
     const RGI::Contour_tree_arcs ct = RGI::merge_join_split_trees(g, join, split);
-    join = {};
-    split = {};
+    join = RGI::Merge_tree();
+    split = RGI::Merge_tree();
     lap(times_.contour_tree);
-    const RGI::Glued_graph glued = RGI::glue_contour_trees(g, ct, classes_, loop_node_of_vertex_, loop_arc_of_vertex_);
-    build_loop_saddle_graph(glued, order, rg);
-    lap(times_.assemble);
+    return RGI::glue_contour_trees(g, ct, classes_, loop_node_of_vertex_, loop_arc_of_vertex_);
   }
 
   template <class Order>

@@ -62,10 +62,10 @@ inline bool is_settled(const Vertex_class& c, const Saddle_sweep& s)
   return !may_reach_border(c.multiplicity, s.sectors[0] + s.sectors[1], s.border_sides);
 }
 
-// The visitor of the sweeps over the input vertices (nodes = ranks): it records, at every
-// saddle, what its sectors meet, and keeps per component the number of border edges from it
-// to vertices not swept yet (the border edges across the current level). The saddles are met
-// in the order of `saddles` (by rank) upward, in the reverse order downward.
+// The visitor of the sweeps over the input vertices (nodes = ranks, the saddles the nodes with a
+// row): it records, at every saddle, what its sectors meet, and keeps per component the number
+// of border edges from it to vertices not swept yet (the border edges across the current level).
+// `out` has one entry per saddle, in rank order: upward they are met in that order.
 template <bool upward, class Mesh, class Order>
 class Saddle_sweep_visitor
 {
@@ -77,23 +77,20 @@ public:
     : m_(m), order_(order), g_(g), by_rank_(*g.by_rank), has_border_(has_border), out_(out),
       next_(upward ? 0 : out.size())
   {
-    if(has_border) across_.assign(by_rank_.size(), 0);
-    kind_.assign(by_rank_.size(), 0);   // what each vertex needs, by rank: read in sweep order
-    for(std::size_t r = 0; r < by_rank_.size(); ++r) {
-      const Vertex_class& c = classes[by_rank_[r]];
-      kind_[r] = (c.type == Critical_point_type::saddle && !c.isolated ? saddle : 0) | (c.on_border ? border : 0);
-    }
+    if(!has_border) return;
+    across_.assign(by_rank_.size(), 0);
+    on_border_.resize(by_rank_.size());   // read in sweep order, unlike the classes
+    for(std::size_t r = 0; r < by_rank_.size(); ++r) on_border_[r] = classes[by_rank_[r]].on_border;
   }
 
   template <class Find>
   void before_union(std::uint32_t v, const std::uint32_t* roots, std::size_t count, const Find& find)
   {
-    const unsigned char kind = kind_[v];
-    if(kind & saddle) record(v, find, out_[upward ? next_++ : --next_]);
+    if(g_.has_row(v)) record(v, find, out_[upward ? next_++ : --next_]);
     if(!has_border_) return;
     across_here_ = 0;
     for(std::size_t i = 0; i < count; ++i) across_here_ += across_[roots[i]];
-    if(kind & border) {
+    if(on_border_[v]) {
       const std::size_t iv = by_rank_[v];
       for(auto h : halfedges_around_target(halfedge(vertex_descriptor(typename Mesh::size_type(iv)), m_), m_))
         if(is_border(h, m_) || is_border(opposite(h, m_), m_))
@@ -131,8 +128,7 @@ private:
   const bool has_border_;
   std::vector<Saddle_sweep>& out_;
   std::size_t next_;
-  enum : unsigned char { saddle = 1, border = 2 };
-  std::vector<unsigned char> kind_;
+  std::vector<char> on_border_;        // by rank
   std::vector<std::int32_t> across_;   // per root
   std::int32_t across_here_ = 0;
   std::vector<std::uint32_t> roots_;
