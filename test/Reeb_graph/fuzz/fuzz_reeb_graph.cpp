@@ -374,20 +374,19 @@ void check_pruning(Mesh& mesh, FunctionMap fmap, const Graph& rg, std::size_t si
 // halfedges), which compute_reeb_graph() must report, in this order, before non-finite values.
 void run_direct(const std::string& path, const uint8_t* spec, std::size_t spec_size)
 {
-  std::vector<Point> points;
-  std::vector<std::vector<std::size_t> > polygons;
-  CGAL::Reeb_graph_io_internal::Soup_shape shape;
+  CGAL::Reeb_graph_io_internal::Indexed_soup<Point> soup;
   try {
-    CGAL::Reeb_graph_io_internal::read_checked_soup(path, points, polygons, shape);
+    CGAL::Reeb_graph_io_internal::read_checked_soup(path, soup);
   } catch(const CGAL::Reeb_graph_error&) {
     return;
   }
   Mesh m;
-  for(const Point& p : points) m.add_vertex(p);
+  for(const Point& p : soup.points) m.add_vertex(p);
   std::vector<Vertex> face;
-  for(const auto& poly : polygons) {
+  for(std::size_t f = 0; f < soup.faces; ++f) {
     face.clear();
-    for(std::size_t i : poly) face.push_back(Vertex(typename Mesh::size_type(i)));
+    for(std::size_t c = 0; c < soup.size_of(f); ++c)
+      face.push_back(Vertex(typename Mesh::size_type(soup.corners[soup.begin_of(f) + c])));
     std::vector<Vertex> sorted = face;
     std::sort(sorted.begin(), sorted.end());
     if(std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) continue;
