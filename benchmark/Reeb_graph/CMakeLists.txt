@@ -38,3 +38,8 @@ if(VTK_FOUND)
 else()
   message(STATUS "Reeb_graph benchmark: VTK not found (apt-get install libvtk9-dev), no vtkReebGraph column")
 endif()
+
+# Benchmark "IO": the package's mesh reader against CGAL::IO::read_polygon_mesh, per format.
+add_executable(io_benchmark io_benchmark.cpp)
+target_link_libraries(io_benchmark PRIVATE Reeb_graph)
+target_compile_definitions(io_benchmark PRIVATE REEB_GRAPH_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/data/meshes")

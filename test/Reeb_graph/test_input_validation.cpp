@@ -7,6 +7,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Reeb_graph/IO/read_mesh.h>
+#include <CGAL/IO/polygon_soup_io.h>
 
 #include "test_harness.h"
 #include "test_files.h"
@@ -969,6 +970,229 @@ TEST_CASE("shared: clean meshes have no warnings")
   Mesh m;
   const CGAL::Mesh_input_report r = read_shared("lionstatue.off", m);
   CHECK_EQUAL(warnings_with(r, "flipped"), std::size_t(1));
+}
+
+// ===== the streaming readers and the direct builder ============================================
+
+namespace {
+
+namespace I = CGAL::Reeb_graph_io_internal;
+
+// A mesh whose coordinates need all 17 digits, with a border (a grid of n x n quads, split
+// into triangles, with one square hole), so that the readers and the builder meet every case.
+void holed_grid(std::size_t n, std::vector<std::array<double, 3> >& pts, std::vector<std::vector<int> >& tris)
+{
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  pts.clear(); tris.clear();
+  for(std::size_t j = 0; j <= n; ++j)
+    for(std::size_t i = 0; i <= n; ++i)
+      pts.push_back({{double(i) + jitter(rng) / 3, double(j) / 3.0 + jitter(rng), 1e-3 * jitter(rng)}});
+  for(std::size_t j = 0; j < n; ++j)
+    for(std::size_t i = 0; i < n; ++i) {
+      if(i == n / 2 && j == n / 2) continue;   // the hole
+      const int a = int(j * (n + 1) + i), b = a + 1, c = a + int(n) + 2, d = a + int(n) + 1;
+      tris.push_back({a, b, c});
+      tris.push_back({a, c, d});
+    }
+}
+
+std::string obj_text(const std::vector<std::array<double, 3> >& pts, const std::vector<std::vector<int> >& faces)
+{
+  std::ostringstream s;
+  s.precision(17);
+  for(const auto& p : pts) s << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for(const auto& f : faces) { s << "f"; for(int i : f) s << " " << i + 1; s << "\n"; }
+  return s.str();
+}
+
+std::string off_text_17(const std::vector<std::array<double, 3> >& pts, const std::vector<std::vector<int> >& faces)
+{
+  std::ostringstream s;
+  s.precision(17);
+  s << "OFF\n" << pts.size() << " " << faces.size() << " 0\n";
+  for(const auto& p : pts) s << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for(const auto& f : faces) { s << f.size(); for(int i : f) s << " " << i; s << "\n"; }
+  return s.str();
+}
+
+// coordinate type "float" or "double"; for float the ASCII text still has 17 digits, which
+// the reader must round once to float, as CGAL's reader does
+std::string ply_text(const std::vector<std::array<double, 3> >& pts, const std::vector<std::vector<int> >& faces,
+                     const std::string& format, const std::string& coord)
+{
+  std::string s = ply_header(format, pts.size(), faces.size(), coord);
+  if(format == "ascii") {
+    std::ostringstream o;
+    o.precision(17);
+    for(const auto& p : pts) o << p[0] << " " << p[1] << " " << p[2] << "\n";
+    for(const auto& f : faces) { o << f.size(); for(int i : f) o << " " << i; o << "\n"; }
+    return s + o.str();
+  }
+  const bool little = format == "binary_little_endian";
+  for(const auto& p : pts)
+    for(double c : p) {
+      if(coord == "float") little ? put_le(s, float(c)) : put_be(s, float(c));
+      else little ? put_le(s, c) : put_be(s, c);
+    }
+  for(const auto& f : faces) {
+    s += char(f.size());
+    for(int i : f) little ? put_le(s, std::int32_t(i)) : put_be(s, std::int32_t(i));
+  }
+  return s;
+}
+
+I::Indexed_soup<Point> read_soup(const std::string& path)
+{
+  I::Indexed_soup<Point> soup;
+  I::read_checked_soup(path, soup);
+  return soup;
+}
+
+// the same points (exactly) and faces
+bool same_soup(const I::Indexed_soup<Point>& soup, const std::vector<Point>& points,
+               const std::vector<std::vector<std::size_t> >& polygons)
+{
+  if(soup.points != points || soup.faces != polygons.size()) return false;
+  for(std::size_t f = 0; f < soup.faces; ++f) {
+    if(soup.size_of(f) != polygons[f].size()) return false;
+    for(std::size_t c = 0; c < polygons[f].size(); ++c)
+      if(soup.corners[soup.begin_of(f) + c] != polygons[f][c]) return false;
+  }
+  return true;
+}
+
+// the whole halfedge structure, index by index
+bool same_surface_mesh(const Mesh& a, const Mesh& b, std::string& why)
+{
+  if(a.number_of_vertices() != b.number_of_vertices() || a.number_of_halfedges() != b.number_of_halfedges() ||
+     a.number_of_faces() != b.number_of_faces()) { why = "sizes"; return false; }
+  for(auto v : a.vertices())
+    if(a.point(v) != b.point(v) || a.halfedge(v) != b.halfedge(v)) { why = "vertex " + std::to_string(v); return false; }
+  for(auto h : a.halfedges())
+    if(a.target(h) != b.target(h) || a.next(h) != b.next(h) || a.prev(h) != b.prev(h) || a.face(h) != b.face(h)) {
+      why = "halfedge " + std::to_string(h); return false;
+    }
+  for(auto f : a.faces())
+    if(a.halfedge(f) != b.halfedge(f)) { why = "face " + std::to_string(f); return false; }
+  return true;
+}
+
+// Builds the soup of `path` both ways: the direct builder (which must accept it) and the repair path.
+void check_direct_equals_repair(const std::string& path)
+{
+  I::Indexed_soup<Point> soup = read_soup(path);
+  Mesh direct, repaired;
+  CHECK_CTX(I::build_clean_surface_mesh(soup, direct), path);
+  CHECK_CTX(CGAL::is_valid_polygon_mesh(direct), path);
+  CGAL::Mesh_input_report report;
+  I::repair_soup_into_mesh(path, soup, repaired, report);
+  CHECK_CTX(report.warnings.empty() || (report.warnings.size() == 1 && report.zero_area_faces > 0), path);
+  std::string why;
+  CHECK_CTX(same_surface_mesh(direct, repaired, why), path + ": differs at " + why);
+}
+
+} // namespace
+
+TEST_CASE("the readers give the soup of CGAL's readers, in every format")
+{
+  std::vector<std::array<double, 3> > pts;
+  std::vector<std::vector<int> > tris;
+  holed_grid(12, pts, tris);
+  std::vector<std::vector<int> > mixed = tris;   // with a quad too
+  mixed.resize(mixed.size() - 3);
+  mixed.push_back({0, 1, 2 + 13, 1 + 13});
+  const std::vector<std::pair<std::string, std::string> > files = {
+    {"grid.off", off_text_17(pts, tris)}, {"grid_polygons.off", off_text_17(pts, mixed)},
+    {"grid.obj", obj_text(pts, tris)}, {"grid_polygons.obj", obj_text(pts, mixed)},
+    {"grid_double.ply", ply_text(pts, tris, "ascii", "double")}, {"grid_float.ply", ply_text(pts, tris, "ascii", "float")},
+    {"grid_le_double.ply", ply_text(pts, tris, "binary_little_endian", "double")},
+    {"grid_le_float_polygons.ply", ply_text(pts, mixed, "binary_little_endian", "float")},
+    {"grid_be_float.ply", ply_text(pts, tris, "binary_big_endian", "float")}};
+  for(const auto& f : files) {
+    const std::string path = write_file(f.first, f.second);
+    std::vector<Point> points;
+    std::vector<std::vector<std::size_t> > polygons;
+    CHECK_CTX(CGAL::IO::read_polygon_soup(path, points, polygons), path);
+    const I::Indexed_soup<Point> soup = read_soup(path);
+    CHECK_CTX(same_soup(soup, points, polygons), path);
+    CHECK_CTX(soup.all_triangles() == (f.first.find("polygons") == std::string::npos), path);
+  }
+  // binary OFF, which CGAL 5.5 misreads: the points are the floats written
+  const I::Indexed_soup<Point> soup = read_soup(write_file("tetra_be.off", tetra_off_binary()));
+  bool same = soup.faces == 4 && soup.points.size() == 4;
+  for(std::size_t i = 0; same && i < 4; ++i) {
+    same = soup.points[i] == Point(tetra_points[i][0], tetra_points[i][1], tetra_points[i][2]);
+    for(int c = 0; c < 3; ++c) same = same && soup.corners[3 * i + std::size_t(c)] == std::uint32_t(tetra_faces[i][std::size_t(c)]);
+  }
+  CHECK(same);
+}
+
+TEST_CASE("a line longer than the reading chunk, a file without a final newline")
+{
+  // a comment of 9 MB in the middle of the file (the reader's chunk is 4 MB) and no final '\n'
+  std::string text = "OFF\n4 4 0\n0 0 0\n1 0 0 #" + std::string(9u << 20, 'x') + "\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2";
+  Mesh m;
+  const CGAL::Mesh_input_report r = expect_ok(write_file("long_line.off", text), m);
+  CHECK(r.warnings.empty() && m.number_of_faces() == 4);
+  expect_error(write_file("long_line_bad.off", text + "\n3 0 1 2"), {"line 11:", "unexpected data after the 4 faces"});
+}
+
+TEST_CASE("the direct builder gives the mesh of the repair path on clean meshes")
+{
+  std::vector<std::array<double, 3> > pts;
+  std::vector<std::vector<int> > tris;
+  holed_grid(9, pts, tris);
+  check_direct_equals_repair(write_file("tetra_direct.off", tetra_off));
+  check_direct_equals_repair(write_file("grid_direct.off", off_text_17(pts, tris)));
+  // two components, one closed and one with a border, the second listed first
+  std::vector<std::array<double, 3> > both = pts;
+  std::vector<std::vector<int> > both_faces = tris;
+  const int base = int(both.size());
+  for(const auto& p : tetra_points) both.push_back({{p[0] + 20, p[1], p[2]}});
+  for(const auto& f : tetra_faces) both_faces.push_back({f[0] + base, f[1] + base, f[2] + base});
+  check_direct_equals_repair(write_file("two_components.off", off_text_17(both, both_faces)));
+  if(!shared_available()) return;
+  for(const char* f : {"sphere.off", "torus.off", "camelhead.off", "3holes.off", "plane_holes.off"})
+    check_direct_equals_repair(test_harness::shared_mesh_dir() + "/" + f);
+}
+
+TEST_CASE("a defective soup goes through the repair path, with its warnings")
+{
+  struct Case { const char* name; std::string text; const char* warning; };
+  const std::vector<Case> cases = {
+    {"flipped.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 2 3\n", "flipped 1 face"},
+    // two tetrahedra sharing vertex 0 only
+    {"singular.off", "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n"
+                     "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 0 4 5\n3 0 6 4\n3 4 6 5\n3 0 5 6\n", "made 1 vertex copy"},
+    {"degenerate.off", "OFF\n4 5 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 1 1 2\n", "repeated vertex"},
+    {"reversed_duplicate.off", "OFF\n4 5 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 1 2 0\n", "duplicate face"},
+    {"unused.off", "OFF\n5 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n5 5 5\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n", "used by no face"},
+    {"quads.off", off_text(cube_points, cube_quads), "triangulated 6 polygons"},
+    {"three_faces_on_an_edge.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n", "non-manifold edge"}};
+  for(const Case& c : cases) {
+    const std::string path = write_file(c.name, c.text);
+    I::Indexed_soup<Point> soup = read_soup(path);
+    Mesh m;
+    CHECK_CTX(!I::build_clean_surface_mesh(soup, m), c.name);
+    const CGAL::Mesh_input_report r = expect_ok(path, m);
+    CHECK_CTX(warnings_with(r, c.warning) == 1, std::string(c.name) + " lacks the warning '" + c.warning + "'");
+  }
+}
+
+TEST_CASE("frames one at a time")
+{
+  std::string text = "# three frames\n";
+  for(int v = 0; v < 1000; ++v) text += std::to_string(v) + " " + std::to_string(-v) + " 0.5\n";
+  const std::string path = write_file("frames.txt", text);
+  CGAL::Reeb_graph_frame_reader frames(path, 1000);
+  const std::vector<std::vector<double> > all = CGAL::read_scalar_columns(path, 1000);
+  CHECK_EQUAL(frames.number_of_frames(), std::size_t(3));
+  for(std::size_t k : {2, 0, 1}) CHECK_CTX(frames.frame(k) == all[k], "frame " + std::to_string(k));
+  const std::string e = test_harness::error_of([&] { CGAL::Reeb_graph_frame_reader bad(path, 999); });
+  CHECK_CTX(contains(e, "scalars file has 1000 values, the mesh has 999 vertices"), e);
+  const std::string g = test_harness::error_of([&] { CGAL::Reeb_graph_frame_reader bad(write_file("frames_bad.txt", "1 2\n3\n"), 2); });
+  CHECK_CTX(contains(g, "line 2: expected 2 numbers"), g);
 }
 
 TEST_MAIN()

@@ -450,6 +450,38 @@ void run_direct(const std::string& path, const uint8_t* spec, std::size_t spec_s
   check_graph(m, values, rg, arc_of_vertex, seg);
 }
 
+// The reader's direct builder: when it takes a soup, the repair path must find nothing to
+// repair and build the same Surface_mesh, index by index.
+void check_direct_builder(const std::string& path)
+{
+  CGAL::Reeb_graph_io_internal::Indexed_soup<Point> soup;
+  try {
+    CGAL::Reeb_graph_io_internal::read_checked_soup(path, soup);
+  } catch(const CGAL::Reeb_graph_error&) {
+    return;
+  }
+  Mesh direct, repaired;
+  if(!CGAL::Reeb_graph_io_internal::build_clean_surface_mesh(soup, direct)) return;
+  FUZZ_CHECK(CGAL::is_valid_polygon_mesh(direct), "the direct builder made an invalid mesh");
+  CGAL::Mesh_input_report report;
+  try {
+    CGAL::Reeb_graph_io_internal::repair_soup_into_mesh(path, soup, repaired, report);
+  } catch(const CGAL::Reeb_graph_error& e) {
+    finding(std::string("the repair path refuses a soup the direct builder took: ") + e.what());
+  }
+  FUZZ_CHECK(report.warnings.size() == (report.zero_area_faces ? 1u : 0u), "the repair path repaired a soup the direct builder took");
+  FUZZ_CHECK(direct.number_of_vertices() == repaired.number_of_vertices() &&
+             direct.number_of_halfedges() == repaired.number_of_halfedges() &&
+             direct.number_of_faces() == repaired.number_of_faces(), "direct and repaired meshes differ in size");
+  for(auto v : direct.vertices())
+    FUZZ_CHECK(direct.point(v) == repaired.point(v) && direct.halfedge(v) == repaired.halfedge(v), "vertex " << v << " differs");
+  for(auto h : direct.halfedges())
+    FUZZ_CHECK(direct.target(h) == repaired.target(h) && direct.next(h) == repaired.next(h) &&
+               direct.face(h) == repaired.face(h), "halfedge " << h << " differs");
+  for(auto f : direct.faces())
+    FUZZ_CHECK(direct.halfedge(f) == repaired.halfedge(f), "face " << f << " differs");
+}
+
 void run(const uint8_t* data, std::size_t size)
 {
   if(size == 0) return;
@@ -469,6 +501,7 @@ void run(const uint8_t* data, std::size_t size)
   const std::string& path = temp_path(format);
   write_file(path, body, body_size);
   if(direct) { run_direct(path, spec, spec_size); return; }
+  check_direct_builder(path);
 
   Mesh mesh;
   CGAL::Mesh_input_report report;

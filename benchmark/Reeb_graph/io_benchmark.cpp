@@ -1,0 +1,162 @@
+// Benchmark "IO": reading a mesh file into a validated Surface_mesh with the package's reader
+// (CGAL::read_mesh_for_reeb_graph) and with CGAL::IO::read_polygon_mesh (followed by
+// CGAL::is_valid_polygon_mesh, so that both end with a mesh known to be valid), per format
+// (OFF, OBJ, PLY ASCII and binary), on igea (134k vertices) and igea Loop-subdivided once and
+// twice (537k, 2.15M vertices). The test files are written into a temporary folder.
+//
+//   io_benchmark [--mesh FILE] [--levels 0,1,2] [--repeat N] [--cgal-repeat N] [--keep DIR]
+//
+// Prints one markdown row per (mesh, format): the medians of N runs, in seconds.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Reeb_graph/IO/read_mesh.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+
+namespace {
+
+struct Options
+{
+  std::string mesh = REEB_GRAPH_SHARED_MESHES "/igea.off";
+  std::vector<int> levels = {0, 1, 2};
+  int repeat = 5, cgal_repeat = 3;
+  std::string keep;
+};
+
+Options parse(int argc, char** argv)
+{
+  Options o;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() { if(i + 1 >= argc) throw std::runtime_error(a + " needs a value"); return std::string(argv[++i]); };
+    if(a == "--mesh") o.mesh = value();
+    else if(a == "--repeat") o.repeat = std::stoi(value());
+    else if(a == "--cgal-repeat") o.cgal_repeat = std::stoi(value());
+    else if(a == "--keep") o.keep = value();
+    else if(a == "--levels") {
+      o.levels.clear();
+      std::stringstream ss(value());
+      for(std::string l; std::getline(ss, l, ',');) o.levels.push_back(std::stoi(l));
+    } else throw std::runtime_error("unknown option " + a);
+  }
+  return o;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Loop subdivision, as the benchmark of compute_reeb_graph makes its larger meshes.
+void loop_subdivide_once(Mesh& m)
+{
+  CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(1));
+  if(m.has_garbage()) m.collect_garbage();
+}
+
+struct Format { const char* name; const char* extension; bool binary; };
+
+void write_mesh(const Mesh& m, const std::string& path, const Format& f)
+{
+  std::ofstream out(path, std::ios::binary);
+  bool ok;
+  if(std::string(f.extension) == "ply")
+    ok = CGAL::IO::write_PLY(out, m, CGAL::parameters::use_binary_mode(f.binary).stream_precision(17));
+  else if(std::string(f.extension) == "obj")
+    ok = CGAL::IO::write_OBJ(out, m, CGAL::parameters::stream_precision(17));
+  else
+    ok = CGAL::IO::write_OFF(out, m, CGAL::parameters::stream_precision(17));
+  if(!ok || !out) throw std::runtime_error("cannot write " + path);
+}
+
+// the package's reader: the result is valid by construction (and checked in the tests)
+double time_ours(const std::string& path, std::size_t& vertices)
+{
+  Mesh m;
+  const auto t0 = std::chrono::steady_clock::now();
+  CGAL::read_mesh_for_reeb_graph(path, m);
+  const double s = seconds_since(t0);
+  vertices = m.number_of_vertices();
+  return s;
+}
+
+double time_cgal(const std::string& path, std::size_t& vertices)
+{
+  Mesh m;
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool ok = CGAL::IO::read_polygon_mesh(path, m) && CGAL::is_valid_polygon_mesh(m);
+  const double s = seconds_since(t0);
+  if(!ok) throw std::runtime_error("CGAL::IO::read_polygon_mesh failed on " + path);
+  vertices = m.number_of_vertices();
+  return s;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  try {
+    const Options o = parse(argc, argv);
+    namespace fs = std::filesystem;
+    const fs::path dir = o.keep.empty() ? fs::temp_directory_path() / ("reeb_graph_io_benchmark." + std::to_string(::getpid()))
+                                        : fs::path(o.keep);
+    fs::create_directories(dir);
+    const Format formats[] = {{"OFF ASCII", "off", false}, {"OBJ", "obj", false},
+                              {"PLY ASCII", "ply", false}, {"PLY binary", "ply", true}};
+    std::cout << "| mesh | vertices | format | file (MB) | ours (s) | read_polygon_mesh (s) | ratio |\n"
+              << "|---|---|---|---|---|---|---|\n";
+    Mesh base;
+    CGAL::read_mesh_for_reeb_graph(o.mesh, base);
+    int level = 0;
+    for(int target : o.levels) {
+      for(; level < target; ++level) loop_subdivide_once(base);
+      const std::string name = fs::path(o.mesh).stem().string() + (level ? " x Loop" + std::to_string(level) : "");
+      for(const Format& f : formats) {
+        const std::string path = (dir / (fs::path(o.mesh).stem().string() + std::to_string(level) +
+                                         (f.binary ? "_binary." : ".") + f.extension)).string();
+        write_mesh(base, path, f);
+        std::size_t vertices = 0, cgal_vertices = 0;
+        std::vector<double> ours, cgal;
+        for(int r = 0; r < o.repeat; ++r) ours.push_back(time_ours(path, vertices));
+        for(int r = 0; r < o.cgal_repeat; ++r) cgal.push_back(time_cgal(path, cgal_vertices));
+        if(o.cgal_repeat > 0 && cgal_vertices != vertices) throw std::runtime_error("vertex counts differ on " + path);
+        char row[256];
+        std::snprintf(row, sizeof row, "| %s | %zu | %s | %.0f | %.3f | %s | %s |\n", name.c_str(), vertices, f.name,
+                      double(fs::file_size(path)) / 1e6, median(ours),
+                      o.cgal_repeat ? std::to_string(median(cgal)).substr(0, 6).c_str() : "-",
+                      o.cgal_repeat ? (std::to_string(median(cgal) / median(ours)).substr(0, 5) + "x").c_str() : "-");
+        std::cout << row << std::flush;
+        if(o.keep.empty()) fs::remove(path);
+      }
+    }
+    if(o.keep.empty()) fs::remove_all(dir);
+    std::cout << "(medians: ours of " << o.repeat << " runs, read_polygon_mesh of " << o.cgal_repeat << ")\n";
+    return 0;
+  } catch(const std::exception& e) {
+    std::cerr << "io_benchmark: " << e.what() << "\n";
+    return 1;
+  }
+}
