@@ -1,12 +1,12 @@
 // reeb_graph: the command-line tool of the package.
 //
-//   reeb_graph [MESH] [--function SPEC] [--scalars FILE] [--json FILE|-] [--out DIR] [--persistence EPS[%]] [--prune EPS[%]]
+//   reeb_graph [MESH] [--function SPEC] [--scalars FILE] [--json FILE|-] [--out DIR] [--persistence EPS[%]] [--prune EPS[%]] [--quiet]
 //
 // Reads a triangle mesh (OFF, OBJ or PLY; without MESH, the bundled genus-2 surface), takes
 // a scalar function (default: height along a fixed generic direction), computes its Reeb
 // graph and prints a summary; --json writes the graph, --out DIR every output (graph, embedding,
-// loops, segmentation, picture). Invalid input: one line on stderr,
-// exit status 2.
+// loops, segmentation, picture). Steps longer than a second show their progress on stderr when
+// it is a terminal (not with --quiet). Invalid input: one line on stderr, exit status 2.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -24,6 +24,7 @@
 #include <CGAL/Reeb_graph/function_simplification.h>
 
 #include "function_spec.h"
+#include "progress.h"
 
 #include <chrono>
 #include <cmath>
@@ -34,6 +35,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -61,7 +63,8 @@ const char* const usage =
   "                    value or EPS% of the value range (the graph files get the simplified graph; the\n"
   "                    segmentation and picture of --out stay those of the full graph)\n"
   "  --prune EPS       before contouring, remove the minima and maxima of persistence < EPS (absolute or\n"
-  "                    EPS% of the value range) from the function: only the remaining saddles are contoured\n";
+  "                    EPS% of the value range) from the function: only the remaining saddles are contoured\n"
+  "  --quiet           no progress display on stderr (it is only shown when stderr is a terminal)\n";
 
 struct Options
 {
@@ -72,6 +75,7 @@ struct Options
   std::string out;
   std::string persistence, prune;
   std::string frames;
+  bool quiet = false;
 };
 
 // --persistence / --prune EPS or EPS%: the number, and whether it is a percentage of the value range.
@@ -103,6 +107,7 @@ Options parse(int argc, char** argv)
     else if(a == "--frames") o.frames = value();
     else if(a == "--persistence") { bool percent; o.persistence = value(); parse_threshold(a, o.persistence, percent); }
     else if(a == "--prune") { bool percent; o.prune = value(); parse_threshold(a, o.prune, percent); }
+    else if(a == "--quiet") o.quiet = true;
     else if(a == "--help" || a == "-h") { std::cout << usage; std::exit(0); }
     else if(!a.empty() && a[0] == '-' && a != "-") throw CGAL::Reeb_graph_error("unknown option " + a);
     else { o.mesh = a; o.bundled = false; }
@@ -110,13 +115,27 @@ Options parse(int argc, char** argv)
   return o;
 }
 
+// An output file stream with a buffer of 1 MB (the default 8 kB costs a system call for every
+// few lines of a large mesh).
+class Buffered_ofstream : public std::ofstream
+{
+public:
+  explicit Buffered_ofstream(const std::string& path) : buffer_(std::size_t(1) << 20)
+  {
+    rdbuf()->pubsetbuf(buffer_.data(), std::streamsize(buffer_.size()));
+    open(path, std::ios::binary);
+  }
+private:
+  std::vector<char> buffer_;
+};
+
 // Writes through a temporary file renamed at the end: no partial file is left on failure.
 void write_file(const std::string& path, const std::function<void(std::ostream&)>& write)
 {
   if(path == "-") { write(std::cout); return; }
   const std::string tmp = path + ".tmp";
   {
-    std::ofstream out(tmp);
+    Buffered_ofstream out(tmp);
     if(out) write(out);
     if(!out) { std::remove(tmp.c_str()); throw CGAL::Reeb_graph_error("cannot write " + path); }
   }
@@ -159,7 +178,7 @@ void write_out_dir(const std::string& dir, const Builder& builder,
   try {
     for(const auto& [name, write] : outputs) {
       ++started;
-      std::ofstream out(tmp(name), std::ios::binary);
+      Buffered_ofstream out(tmp(name));
       if(out) write(out);
       out.close();
       if(!out) throw CGAL::Reeb_graph_error("cannot write " + path(name));
@@ -234,61 +253,82 @@ void prune_function(const std::string& spec, const Mesh& mesh, Mesh::Property_ma
       << what.maxima_removed << " maxima from the function (" << what.passes << " flooding passes) in " << ms << " ms\n";
 }
 
-// --frames FILE: one builder for all frames; consecutive graphs are matched by the tracker.
-int run_frames(const Options& o, Mesh& mesh, const CGAL::Mesh_input_report& report, Builder& builder,
-               const CGAL::Mesh_topology& topology, const std::vector<std::size_t>& file_id, std::ostream& log)
+double seconds_since(std::chrono::steady_clock::time_point t0)
 {
-  const std::vector<std::vector<double> > frames = CGAL::read_scalar_columns(o.frames, report.file_vertices);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// --frames FILE: one builder for all frames; consecutive graphs are matched by the tracker. The
+// frames are read one at a time and each graph goes to the JSON file as soon as it is computed,
+// so memory does not grow with the number of frames.
+int run_frames(const Options& o, Mesh& mesh, const CGAL::Mesh_input_report& report, Builder& builder,
+               const CGAL::Mesh_topology& topology, const std::vector<std::size_t>& file_id, std::ostream& log,
+               Progress_display& progress)
+{
+  progress.step("reading the frames");
+  CGAL::Reeb_graph_frame_reader frames(o.frames, report.file_vertices);
   auto f = mesh.add_property_map<vertex_descriptor, double>("v:frame", 0.).first;
   const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
   const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                                     CGAL::square(box.zmax() - box.zmin()));
   CGAL::Reeb_graph_tracker tracker(0.05 * diagonal);
-  std::vector<std::string> graphs;
   log << "mesh: " << o.mesh << ": " << topology.vertices << " vertices, genus " << topology.genus << "; "
-      << frames.size() << " frames from " << o.frames << "\n";
-  for(std::size_t k = 0; k < frames.size(); ++k) {
-    for(vertex_descriptor v : vertices(mesh)) f[v] = frames[k][file_id[v]];
-    CGAL::Reeb_graph<Mesh> rg;
-    builder(f, rg);
-    std::vector<std::size_t> arc_of_vertex(num_vertices(mesh));
-    for(std::size_t i = 0; i < arc_of_vertex.size(); ++i) arc_of_vertex[i] = builder.arc_of_vertex(i);
-    tracker.add_frame(rg, arc_of_vertex);
-    std::map<CGAL::Critical_point_type, std::size_t> count;
-    for(auto v : CGAL::make_range(vertices(rg))) ++count[rg[v].type];
-    log << "frame " << k << ": " << count[CGAL::Critical_point_type::minimum] << " minima, "
-        << count[CGAL::Critical_point_type::maximum] << " maxima, " << count[CGAL::Critical_point_type::saddle]
-        << " saddles; " << num_vertices(rg) << " nodes, " << num_edges(rg) << " arcs, " << CGAL::number_of_loops(rg)
-        << " loops; " << 1e3 * builder.step_times().total() << " ms\n";
-    std::ostringstream os;
-    CGAL::write_reeb_graph_json(os, rg, topology, file_id);
-    graphs.push_back(os.str());
-  }
-  const auto& track = tracker.graph();
-  log << "tracking (same type within " << 0.05 * diagonal << "): " << num_edges(track) << " nodes followed, "
-      << tracker.number_of_births() << " births, " << tracker.number_of_deaths() << " deaths\n";
-  if(!o.json.empty())
-    write_file(o.json, [&](std::ostream& os) {
-      os << "{\"frames\": [\n";
-      for(std::size_t k = 0; k < graphs.size(); ++k) os << (k ? ",\n" : "") << graphs[k];
-      os << "],\n \"tracking\": {\"births\": " << tracker.number_of_births() << ", \"deaths\": "
-         << tracker.number_of_deaths() << ", \"matches\": [";
-      std::size_t i = 0;
-      for(auto e : CGAL::make_range(edges(track))) {
-        const auto &a = track[source(e, track)], &b = track[target(e, track)];
-        os << (i++ ? ", " : "") << "{\"frame\": " << a.frame << ", \"node\": " << a.node << ", \"next_node\": " << b.node
-           << ", \"distance\": " << track[e].distance << "}";
+      << frames.number_of_frames() << " frames from " << o.frames << "\n";
+  auto write_frames = [&](std::ostream& os) {
+    if(!o.json.empty()) os << "{\"frames\": [\n";
+    for(std::size_t k = 0; k < frames.number_of_frames(); ++k) {
+      progress.step("computing the frames", double(k) / double(frames.number_of_frames()));
+      const std::vector<double>& values = frames.frame(k);
+      for(vertex_descriptor v : vertices(mesh)) f[v] = values[file_id[v]];
+      CGAL::Reeb_graph<Mesh> rg;
+      builder(f, rg);
+      std::vector<std::size_t> arc_of_vertex(num_vertices(mesh));
+      for(std::size_t i = 0; i < arc_of_vertex.size(); ++i) arc_of_vertex[i] = builder.arc_of_vertex(i);
+      tracker.add_frame(rg, arc_of_vertex);
+      std::map<CGAL::Critical_point_type, std::size_t> count;
+      for(auto v : CGAL::make_range(vertices(rg))) ++count[rg[v].type];
+      log << "frame " << k << ": " << count[CGAL::Critical_point_type::minimum] << " minima, "
+          << count[CGAL::Critical_point_type::maximum] << " maxima, " << count[CGAL::Critical_point_type::saddle]
+          << " saddles; " << num_vertices(rg) << " nodes, " << num_edges(rg) << " arcs, " << CGAL::number_of_loops(rg)
+          << " loops; " << 1e3 * builder.step_times().total() << " ms\n";
+      if(!o.json.empty()) {
+        os << (k ? ",\n" : "");
+        CGAL::write_reeb_graph_json(os, rg, topology, file_id);
       }
-      os << "]}}\n";
-    });
+    }
+    progress.done();
+    if(o.json.empty()) return;
+    const auto& track = tracker.graph();
+    os << "],\n \"tracking\": {\"births\": " << tracker.number_of_births() << ", \"deaths\": "
+       << tracker.number_of_deaths() << ", \"matches\": [";
+    std::size_t i = 0;
+    for(auto e : CGAL::make_range(edges(track))) {
+      const auto &a = track[source(e, track)], &b = track[target(e, track)];
+      os << (i++ ? ", " : "") << "{\"frame\": " << a.frame << ", \"node\": " << a.node << ", \"next_node\": " << b.node
+         << ", \"distance\": " << track[e].distance << "}";
+    }
+    os << "]}}\n";
+  };
+  if(o.json.empty()) { std::ostringstream none; write_frames(none); }
+  else write_file(o.json, write_frames);
+  log << "tracking (same type within " << 0.05 * diagonal << "): " << num_edges(tracker.graph()) << " nodes followed, "
+      << tracker.number_of_births() << " births, " << tracker.number_of_deaths() << " deaths\n";
   return 0;
 }
 
 int run(const Options& o)
 {
   std::ostream& log = (o.json == "-") ? std::cerr : std::cout;
+  Progress_display progress(o.quiet);
   Mesh mesh;
-  const CGAL::Mesh_input_report report = CGAL::read_mesh_for_reeb_graph(o.mesh, mesh);
+  const auto t_read = std::chrono::steady_clock::now();
+  double read_seconds = 0;
+  const CGAL::Mesh_input_report report = CGAL::read_mesh_for_reeb_graph(o.mesh, mesh, [&](const char* step, double x) {
+    if(std::string(step) != "reading" && read_seconds == 0) read_seconds = seconds_since(t_read);
+    progress.step(step, std::string(step) == "reading" ? x : -1);
+  });
+  const double build_seconds = seconds_since(t_read) - read_seconds;
+  progress.done();
   for(const std::string& w : report.warnings) std::cerr << "reeb_graph: warning: " << w << "\n";
   auto input_id = mesh.property_map<vertex_descriptor, std::size_t>("v:input_id").first;
   std::vector<std::size_t> file_id(num_vertices(mesh));
@@ -297,20 +337,26 @@ int run(const Options& o)
   auto f = mesh.add_property_map<vertex_descriptor, double>("v:function", 0.).first;
   std::string function_text;
   if(!o.scalars.empty()) {
+    progress.step("reading the scalars");
     const std::vector<double> values = CGAL::read_scalars(o.scalars, report.file_vertices);
     for(vertex_descriptor v : vertices(mesh)) f[v] = values[input_id[v]];
     function_text = "scalars from " + o.scalars;
   } else {
+    progress.step("computing the function");
     function_text = fill_function_from_spec(o.function, mesh, f);
   }
 
-  if(!o.prune.empty()) prune_function(o.prune, mesh, f, log);
+  if(!o.prune.empty()) { progress.step("pruning"); prune_function(o.prune, mesh, f, log); }
 
+  progress.step("computing the Reeb graph");
+  const auto t_compute = std::chrono::steady_clock::now();
   const CGAL::Mesh_topology topology = CGAL::compute_mesh_topology(mesh);
   CGAL::Reeb_graph<Mesh> rg;
   Builder builder(mesh);
-  if(!o.frames.empty()) return run_frames(o, mesh, report, builder, topology, file_id, log);
+  if(!o.frames.empty()) return run_frames(o, mesh, report, builder, topology, file_id, log, progress);
   builder(f, rg);
+  const double compute_seconds = seconds_since(t_compute);
+  progress.done();
 
   std::map<CGAL::Critical_point_type, std::size_t> count;
   for(auto v : CGAL::make_range(vertices(rg))) ++count[rg[v].type];
@@ -329,9 +375,14 @@ int run(const Options& o)
       << 1e3 * t.trace << ", cut " << 1e3 * t.cut << ", patches " << 1e3 * t.patches << ", assemble "
       << 1e3 * t.assemble << ", total " << 1e3 * t.total() << "\n";
   if(!o.persistence.empty()) simplify_by_persistence(o.persistence, rg, log);
+  const auto t_write = std::chrono::steady_clock::now();
+  progress.step("writing");
   if(!o.json.empty())
     write_file(o.json, [&](std::ostream& os) { CGAL::write_reeb_graph_json(os, rg, topology, file_id); });
   if(!o.out.empty()) write_out_dir(o.out, builder, rg, topology, file_id, log);
+  progress.done();
+  log << "steps (s): read " << read_seconds << ", build the mesh " << build_seconds << ", compute "
+      << compute_seconds << ", write " << seconds_since(t_write) << "\n";
   return 0;
 }
 

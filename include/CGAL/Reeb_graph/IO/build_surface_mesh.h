@@ -150,8 +150,8 @@ void link_surface_mesh(const std::vector<Point_3>& points, const std::vector<std
 
   std::vector<std::uint32_t> border_out(points.size(), no_halfedge);   // the border halfedge leaving a vertex
   for(std::size_t h = 0; h < nh; ++h) {
-    const Halfedge mh(Index(mesh_halfedge[h]));
-    const Vertex to(Index(halfedges.target(std::uint32_t(h)))), from(Index(corners[h]));
+    const Halfedge mh{Index(mesh_halfedge[h])};
+    const Vertex to{Index(halfedges.target(std::uint32_t(h)))}, from{Index(corners[h])};
     mesh.set_target(mh, to);
     mesh.set_face(mh, Face(Index(h / 3)));
     mesh.set_next(mh, Halfedge(Index(mesh_halfedge[Soup_halfedges::next(std::uint32_t(h))])));
@@ -168,7 +168,7 @@ void link_surface_mesh(const std::vector<Point_3>& points, const std::vector<std
   for(std::size_t h = 0; h < nh; ++h) {
     if(!border[h]) continue;
     const Halfedge b = mesh.opposite(Halfedge(Index(mesh_halfedge[h])));
-    const Vertex to(Index(corners[h]));
+    const Vertex to{Index(corners[h])};
     mesh.set_next(b, Halfedge(Index(border_out[std::size_t(to)])));
     mesh.set_halfedge(to, b);
   }
