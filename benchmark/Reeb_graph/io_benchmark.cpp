@@ -15,6 +15,7 @@
 #include <CGAL/Reeb_graph/IO/read_mesh.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -79,12 +80,33 @@ void loop_subdivide_once(Mesh& m)
 
 struct Format { const char* name; const char* extension; bool binary; };
 
+// PLY with double coordinates, written here: CGAL 5.5's write_PLY() for a Surface_mesh writes
+// its property maps too, and its binary mode depends on the state of the stream.
+void write_ply(const Mesh& m, std::ofstream& out, bool binary)
+{
+  out << "ply\nformat " << (binary ? "binary_little_endian" : "ascii") << " 1.0\nelement vertex " << m.number_of_vertices()
+      << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << m.number_of_faces()
+      << "\nproperty list uchar int vertex_indices\nend_header\n";
+  out.precision(17);
+  for(auto v : m.vertices()) {
+    const double c[3] = {m.point(v).x(), m.point(v).y(), m.point(v).z()};
+    if(binary) out.write(reinterpret_cast<const char*>(c), sizeof c);   // a little-endian host
+    else out << c[0] << ' ' << c[1] << ' ' << c[2] << '\n';
+  }
+  for(auto f : m.faces()) {
+    std::int32_t ids[3];
+    int k = 0;
+    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) ids[k++] = std::int32_t(v);
+    if(binary) { out.put(char(3)); out.write(reinterpret_cast<const char*>(ids), sizeof ids); }
+    else out << "3 " << ids[0] << ' ' << ids[1] << ' ' << ids[2] << '\n';
+  }
+}
+
 void write_mesh(const Mesh& m, const std::string& path, const Format& f)
 {
   std::ofstream out(path, std::ios::binary);
-  bool ok;
-  if(std::string(f.extension) == "ply")
-    ok = CGAL::IO::write_PLY(out, m, CGAL::parameters::use_binary_mode(f.binary).stream_precision(17));
+  bool ok = true;
+  if(std::string(f.extension) == "ply") write_ply(m, out, f.binary);
   else if(std::string(f.extension) == "obj")
     ok = CGAL::IO::write_OBJ(out, m, CGAL::parameters::stream_precision(17));
   else

@@ -8,10 +8,12 @@
 #include <CGAL/Reeb_graph/IO/write_polylines.h>
 #include <CGAL/Reeb_graph/IO/write_segmentation_ply.h>
 #include <CGAL/Reeb_graph/IO/render_svg.h>
+#include <CGAL/Reeb_graph/IO/read_ply.h>
 #include <CGAL/boost/graph/generators.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 
 #include "test_harness.h"
+#include "test_files.h"
 
 #include <cmath>
 #include <cstdint>
@@ -566,6 +568,35 @@ TEST_CASE("outputs: the deflate encoder round-trips")
     CHECK(inflate_zlib(z, back));
     CHECK(back == data);
     if(trial == 2) CHECK(z.size() < data.size() / 10);
+  }
+}
+
+TEST_CASE("outputs: the binary segmentation PLY holds the faces and points of the ASCII one")
+{
+  Computed c(torus(24, 12));
+  namespace I = CGAL::Reeb_graph_io_internal;
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_3 Point;
+  for(bool split : {false, true}) {
+    std::string text[2];
+    const CGAL::Reeb_graph_ply_encoding encodings[2] = {CGAL::Reeb_graph_ply_encoding::ascii,
+                                                        CGAL::Reeb_graph_ply_encoding::binary_little_endian};
+    I::Indexed_soup<Point> soups[2];
+    for(int k = 0; k < 2; ++k) {
+      std::ostringstream os;
+      CGAL::write_reeb_graph_segmentation_ply(os, c.builder, split, encodings[k]);
+      text[k] = os.str();
+      const std::string path = test_files::write_file(std::string("segmentation") + (split ? "_split" : "") + std::to_string(k) + ".ply", text[k]);
+      I::read_ply(path, soups[k], {});
+    }
+    CHECK(text[1].find("format binary_little_endian 1.0\n") != std::string::npos);
+    CHECK(text[1].size() < text[0].size());
+    CHECK(soups[0].points == soups[1].points);
+    CHECK(soups[0].corners == soups[1].corners);
+    CHECK_EQUAL(soups[1].faces, num_faces(c.builder.cut_mesh()));
+    // automatic is ASCII for a small mesh
+    std::ostringstream os;
+    CGAL::write_reeb_graph_segmentation_ply(os, c.builder, split);
+    CHECK(os.str() == text[0]);
   }
 }
 

@@ -1,8 +1,9 @@
 // Copyright (c) 2026 The Reeb_graph developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The segmentation of the mesh into the patches of the Reeb graph arcs as a coloured ASCII
-// PLY, the critical points as coloured PLY vertices, and the palette all writers share.
+// The segmentation of the mesh into the patches of the Reeb graph arcs as a coloured PLY
+// (ASCII, or binary little-endian for large meshes), the critical points as coloured PLY
+// vertices, and the palette all writers share.
 
 #ifndef CGAL_REEB_GRAPH_IO_WRITE_SEGMENTATION_PLY_H
 #define CGAL_REEB_GRAPH_IO_WRITE_SEGMENTATION_PLY_H
@@ -17,7 +18,9 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <ostream>
 #include <string>
 #include <utility>
@@ -87,10 +90,46 @@ inline Reeb_graph_color reeb_graph_node_color(Critical_point_type t)
   }
 }
 
+/// \ingroup PkgReebGraphRef
+/// The encoding of the PLY files written by `write_reeb_graph_segmentation_ply()`.
+enum class Reeb_graph_ply_encoding
+{
+  /// ASCII below `reeb_graph_binary_ply_faces` faces, binary little-endian from there
+  automatic,
+  /// always ASCII
+  ascii,
+  /// always binary little-endian
+  binary_little_endian
+};
+
+/// \ingroup PkgReebGraphRef
+/// The number of faces from which `Reeb_graph_ply_encoding::automatic` writes binary: one
+/// million. Below, an ASCII file is small enough to read and compare as text; above, ASCII is
+/// about 3 times larger (64 MB for 1M faces) and much slower to write and to read.
+constexpr std::size_t reeb_graph_binary_ply_faces = 1000000;
+
+namespace Reeb_graph_ply_internal {
+
+// little-endian, whatever the host
+template <class T>
+void put_little_endian(std::string& out, T value)
+{
+  unsigned char b[sizeof(T)];
+  std::memcpy(b, &value, sizeof(T));
+  const std::uint16_t probe = 1;
+  unsigned char first;
+  std::memcpy(&first, &probe, 1);
+  if(first != 1) std::reverse(b, b + sizeof(T));
+  out.append(reinterpret_cast<const char*>(b), sizeof(T));
+}
+
+} // namespace Reeb_graph_ply_internal
+
 /*!
 \ingroup PkgReebGraphRef
 writes the mesh of the last computation of `builder`, cut along its critical loops
-(`builder.cut_mesh()`), as an ASCII PLY file: `element vertex` with `float x y z`, and
+(`builder.cut_mesh()`), as a PLY file (ASCII, or binary little-endian: see `encoding`, by
+default binary from `reeb_graph_binary_ply_faces` faces): `element vertex` with `float x y z`, and
 `element face` with `list uchar int vertex_indices`, the colour of the face's arc
 (`uchar red green blue`, see `reeb_graph_patch_color()`) and that arc's `int patch` id
 (-1 for none). This is the per-face colour layout MeshLab and ParaView show directly.
@@ -101,7 +140,8 @@ pieces, and readers that only show vertex colours (Blender) show the segmentatio
 */
 template <class TriangleMesh, class Traits, class ConcurrencyTag>
 void write_reeb_graph_segmentation_ply(std::ostream& os, const Reeb_graph_builder<TriangleMesh, Traits, ConcurrencyTag>& builder,
-                                       bool per_patch_vertices = false)
+                                       bool per_patch_vertices = false,
+                                       Reeb_graph_ply_encoding encoding = Reeb_graph_ply_encoding::automatic)
 {
   typedef typename Reeb_graph_builder<TriangleMesh, Traits, ConcurrencyTag>::Cut_mesh Mesh;
   typedef typename Mesh::Vertex_index Vertex;
@@ -144,14 +184,44 @@ void write_reeb_graph_segmentation_ply(std::ostream& os, const Reeb_graph_builde
     face_patch.push_back(p);
   }
 
+  const bool binary = encoding == Reeb_graph_ply_encoding::binary_little_endian ||
+                      (encoding == Reeb_graph_ply_encoding::automatic && out_faces.size() >= reeb_graph_binary_ply_faces);
   const auto precision = os.precision(9);
-  os << "ply\nformat ascii 1.0\ncomment Reeb graph segmentation: the mesh cut along the critical loops, "
+  os << "ply\nformat " << (binary ? "binary_little_endian" : "ascii") << " 1.0\ncomment Reeb graph segmentation: the mesh cut along the critical loops, "
         "one colour per arc (patch)\n"
      << "element vertex " << out_vertices.size() << "\nproperty float x\nproperty float y\nproperty float z\n";
   if(per_patch_vertices) os << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   os << "element face " << out_faces.size()
      << "\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
         "property int patch\nend_header\n";
+  if(binary) {
+    namespace P = Reeb_graph_ply_internal;
+    std::string chunk;
+    chunk.reserve(std::size_t(1) << 20);
+    auto flush = [&](bool force) { if(force || chunk.size() >= (std::size_t(1) << 20) - 64) { os.write(chunk.data(), std::streamsize(chunk.size())); chunk.clear(); } };
+    for(const auto& [v, p] : out_vertices) {
+      const auto& q = m.point(v);
+      P::put_little_endian(chunk, float(to_double(q.x())));
+      P::put_little_endian(chunk, float(to_double(q.y())));
+      P::put_little_endian(chunk, float(to_double(q.z())));
+      if(per_patch_vertices) {
+        const Reeb_graph_color c = reeb_graph_patch_color(p);
+        chunk += char(c.r); chunk += char(c.g); chunk += char(c.b);
+      }
+      flush(false);
+    }
+    for(std::size_t i = 0; i < out_faces.size(); ++i) {
+      const Reeb_graph_color c = reeb_graph_patch_color(face_patch[i]);
+      chunk += char(3);
+      for(int k = 0; k < 3; ++k) P::put_little_endian(chunk, std::int32_t(out_faces[i][k]));
+      chunk += char(c.r); chunk += char(c.g); chunk += char(c.b);
+      P::put_little_endian(chunk, std::int32_t(face_patch[i] == no_reeb_arc ? -1 : long(face_patch[i])));
+      flush(false);
+    }
+    flush(true);
+    os.precision(precision);
+    return;
+  }
   for(const auto& [v, p] : out_vertices) {
     const auto& q = m.point(v);
     os << float(to_double(q.x())) << ' ' << float(to_double(q.y())) << ' ' << float(to_double(q.z()));
