@@ -44,16 +44,22 @@ public:
       out_start_[v + 1] += out_start_[v];
     }
     out_.resize(halfedges);
+    // the targets next to the halfedges: the searches below then stay in one row
+    std::vector<std::uint32_t> out_target(halfedges);
     {
       std::vector<std::uint32_t> fill(out_start_.begin(), out_start_.end() - 1);
-      for(std::size_t h = 0; h < halfedges; ++h) out_[fill[corners[h]]++] = std::uint32_t(h);
+      for(std::size_t h = 0; h < halfedges; ++h) {
+        const std::uint32_t i = fill[corners[h]]++;
+        out_[i] = std::uint32_t(h);
+        out_target[i] = target(std::uint32_t(h));
+      }
     }
     for(std::size_t v = 0; v < vertices; ++v)
       for(std::uint32_t i = out_start_[v]; i < out_start_[v + 1]; ++i)
         for(std::uint32_t k = i + 1; k < out_start_[v + 1]; ++k)
-          if(target(out_[i]) == target(out_[k])) return false;   // the same oriented edge twice
+          if(out_target[i] == out_target[k]) return false;   // the same oriented edge twice
     opposite_.resize(halfedges);
-    for(std::size_t h = 0; h < halfedges; ++h) opposite_[h] = find(target(std::uint32_t(h)), corners[h]);
+    for(std::size_t h = 0; h < halfedges; ++h) opposite_[h] = find(out_target, target(std::uint32_t(h)), corners[h]);
     for(std::size_t h = 0; h < halfedges; h += 3) {
       const std::uint32_t a = opposite_[h], b = opposite_[h + 1], c = opposite_[h + 2];
       if(a != no_halfedge && b != no_halfedge && c != no_halfedge && a / 3 == b / 3 && b / 3 == c / 3)
@@ -80,10 +86,10 @@ public:
 
 private:
   // the halfedge from a to b, if any
-  std::uint32_t find(std::uint32_t a, std::uint32_t b) const
+  std::uint32_t find(const std::vector<std::uint32_t>& out_target, std::uint32_t a, std::uint32_t b) const
   {
     for(std::uint32_t i = out_start_[a]; i < out_start_[a + 1]; ++i)
-      if(target(out_[i]) == b) return out_[i];
+      if(out_target[i] == b) return out_[i];
     return no_halfedge;
   }
 

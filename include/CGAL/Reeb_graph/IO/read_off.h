@@ -230,8 +230,10 @@ void read_off(const std::string& path, Indexed_soup<Point_3>& soup, const Reeb_g
   if(h.binary) { read_binary_off(path, h, soup, progress); return; }
   const std::size_t header_line = lr.number;
 
-  const std::size_t reserve_limit = std::size_t(1) << 20;   // the counts are not trusted further
-  soup.points.reserve((std::min)(h.vertices, reserve_limit));
+  // the counts are only trusted as far as the file can hold them: a vertex line has at least
+  // 6 bytes ("0 0 0\n"), a face line 8 ("3 0 1 2\n")
+  const std::uintmax_t bytes = lr.bytes_left();
+  soup.points.reserve(std::size_t((std::min)(std::uintmax_t(h.vertices), bytes / 6)));
   bool vertex_colored = false, face_colored = false;
   for(std::size_t i = 0; i < h.vertices; ++i) {
     if(!lr.next_content(line, tok, '#'))
@@ -240,7 +242,7 @@ void read_off(const std::string& path, Indexed_soup<Point_3>& soup, const Reeb_g
                  std::to_string(lr.number) + "; wrong counts in the header?)");
     read_off_vertex(path, lr.number, i, h, keyword, tok, vertex_colored, soup.points);
   }
-  soup.corners.reserve(3 * (std::min)(h.faces, reserve_limit));
+  soup.corners.reserve(3 * std::size_t((std::min)(std::uintmax_t(h.faces), bytes / 8)));
   for(std::size_t f = 0; f < h.faces; ++f) {
     if(!lr.next_content(line, tok, '#'))
       fail(path, "truncated file: the header declares " + std::to_string(h.faces) +

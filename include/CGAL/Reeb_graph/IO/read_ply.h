@@ -300,10 +300,11 @@ public:
   void read_elements()
   {
     const std::size_t vertices = h_.elements[h_.vertex_element].count;
-    check_vertex_count(path_, vertices);
-    const std::size_t reserve_limit = std::size_t(1) << 20;   // the counts are not trusted further
-    soup_.points.reserve((std::min)(vertices, reserve_limit));
-    soup_.corners.reserve(3 * (std::min)(h_.elements[h_.face_element].count, reserve_limit));
+    // the counts are only trusted as far as the data can hold them: a vertex has at least 3
+    // values, a face 4, each of at least 1 byte (2 with its separator in ASCII)
+    const std::uintmax_t values = data_.bytes_left() / (data_.ascii() ? 2 : 1);
+    soup_.points.reserve(std::size_t((std::min)(std::uintmax_t(vertices), values / 3)));
+    soup_.corners.reserve(3 * std::size_t((std::min)(std::uintmax_t(h_.elements[h_.face_element].count), values / 4)));
     for(std::size_t k = 0; k < h_.elements.size(); ++k) {
       const Ply_element& e = h_.elements[k];
       for(std::size_t item = 0; item < e.count; ++item) {
@@ -312,7 +313,10 @@ public:
           if(e.properties[p].is_list) read_list(e, item, p, k == h_.face_element && int(p) == h_.index_property);
           else read_scalar(e, item, p, k == h_.vertex_element, xyz);
         }
-        if(k == h_.vertex_element) soup_.points.emplace_back(xyz[0], xyz[1], xyz[2]);
+        if(k == h_.vertex_element) {
+          check_vertex_count(path_, soup_.points.size() + 1);
+          soup_.points.emplace_back(xyz[0], xyz[1], xyz[2]);
+        }
       }
     }
     if(data_.ascii()) {
