@@ -149,93 +149,101 @@ void write_reeb_graph_segmentation_ply(std::ostream& os, const Reeb_graph_builde
   const Mesh& m = builder.cut_mesh();
   const std::size_t none = std::size_t(-1);
 
-  // Output vertices: (mesh vertex, patch) pairs, patch = none when vertices are shared.
-  std::vector<std::size_t> shared_id(m.num_vertices(), none);
+  // With per-patch vertices, the output vertices are (mesh vertex, patch) pairs, and the faces
+  // are visited patch by patch so that one pair needs a single slot per vertex. Otherwise the
+  // output is the cut mesh as it is, written as it is visited (nothing is copied).
   std::vector<std::pair<Vertex, std::size_t> > out_vertices;
-  std::vector<std::size_t> face_patch;
-  std::vector<std::array<std::size_t, 3> > out_faces;
-  if(!per_patch_vertices)
-    for(Vertex v : m.vertices()) { shared_id[std::size_t(v)] = out_vertices.size(); out_vertices.push_back({v, none}); }
-  std::vector<std::size_t> last_patch(m.num_vertices(), none), last_id(m.num_vertices(), none);
-  // With per-patch vertices, faces are visited patch by patch so that one (vertex, patch) pair
-  // needs a single slot per vertex.
-  std::vector<Face> order(m.faces().begin(), m.faces().end());
-  if(per_patch_vertices)
+  std::vector<Face> order;
+  std::vector<std::size_t> last_patch, last_id;
+  if(per_patch_vertices) {
+    order.assign(m.faces().begin(), m.faces().end());
     std::stable_sort(order.begin(), order.end(), [&](Face a, Face b) { return builder.arc_of_face(a) < builder.arc_of_face(b); });
-  for(Face f : order) {
+    last_patch.assign(m.num_vertices(), none);
+    last_id.assign(m.num_vertices(), none);
+    for(Face f : order)
+      for(Vertex v : vertices_around_face(m.halfedge(f), m))
+        if(last_patch[std::size_t(v)] != builder.arc_of_face(f)) {
+          last_patch[std::size_t(v)] = builder.arc_of_face(f);
+          out_vertices.push_back({v, builder.arc_of_face(f)});
+        }
+    last_patch.assign(m.num_vertices(), none);
+  }
+  // shared vertices are numbered in the order of m.vertices() (the index, unless m has garbage)
+  std::vector<std::size_t> shared_id;
+  if(!per_patch_vertices && m.has_garbage()) {
+    shared_id.assign(m.num_vertices(), none);
+    std::size_t i = 0;
+    for(Vertex v : m.vertices()) shared_id[std::size_t(v)] = i++;
+  }
+  const std::size_t vertex_count = per_patch_vertices ? out_vertices.size() : m.number_of_vertices();
+  const std::size_t face_count = m.number_of_faces();
+
+  const bool binary = encoding == Reeb_graph_ply_encoding::binary_little_endian ||
+                      (encoding == Reeb_graph_ply_encoding::automatic && face_count >= reeb_graph_binary_ply_faces);
+  const auto precision = os.precision(9);
+  os << "ply\nformat " << (binary ? "binary_little_endian" : "ascii") << " 1.0\ncomment Reeb graph segmentation: the mesh cut along the critical loops, "
+        "one colour per arc (patch)\n"
+     << "element vertex " << vertex_count << "\nproperty float x\nproperty float y\nproperty float z\n";
+  if(per_patch_vertices) os << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  os << "element face " << face_count
+     << "\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+        "property int patch\nend_header\n";
+
+  // binary values are collected in a chunk of 1 MB written at once
+  std::string chunk;
+  if(binary) chunk.reserve(std::size_t(1) << 20);
+  auto flush = [&](bool all) {
+    if(all || chunk.size() >= (std::size_t(1) << 20) - 64) { os.write(chunk.data(), std::streamsize(chunk.size())); chunk.clear(); }
+  };
+  auto write_vertex = [&](Vertex v, std::size_t patch) {
+    namespace P = Reeb_graph_ply_internal;
+    const auto& q = m.point(v);
+    const float x = float(to_double(q.x())), y = float(to_double(q.y())), z = float(to_double(q.z()));
+    const Reeb_graph_color c = reeb_graph_patch_color(patch);
+    if(binary) {
+      P::put_little_endian(chunk, x); P::put_little_endian(chunk, y); P::put_little_endian(chunk, z);
+      if(per_patch_vertices) { chunk += char(c.r); chunk += char(c.g); chunk += char(c.b); }
+      flush(false);
+      return;
+    }
+    os << x << ' ' << y << ' ' << z;
+    if(per_patch_vertices) os << ' ' << unsigned(c.r) << ' ' << unsigned(c.g) << ' ' << unsigned(c.b);
+    os << '\n';
+  };
+  auto write_face = [&](const std::array<std::size_t, 3>& tri, std::size_t patch) {
+    namespace P = Reeb_graph_ply_internal;
+    const Reeb_graph_color c = reeb_graph_patch_color(patch);
+    const long id = patch == no_reeb_arc ? -1 : long(patch);
+    if(binary) {
+      chunk += char(3);
+      for(std::size_t k = 0; k < 3; ++k) P::put_little_endian(chunk, std::int32_t(tri[k]));
+      chunk += char(c.r); chunk += char(c.g); chunk += char(c.b);
+      P::put_little_endian(chunk, std::int32_t(id));
+      flush(false);
+      return;
+    }
+    os << "3 " << tri[0] << ' ' << tri[1] << ' ' << tri[2] << ' ' << unsigned(c.r) << ' ' << unsigned(c.g) << ' '
+       << unsigned(c.b) << ' ' << id << '\n';
+  };
+
+  if(per_patch_vertices) for(const auto& [v, p] : out_vertices) write_vertex(v, p);
+  else for(Vertex v : m.vertices()) write_vertex(v, none);
+  std::size_t next_id = 0;
+  auto face_of = [&](Face f) {
     const std::size_t p = builder.arc_of_face(f);
     std::array<std::size_t, 3> tri{};
     int k = 0;
     for(Vertex v : vertices_around_face(m.halfedge(f), m)) {
       if(k == 3) break;
-      std::size_t id;
-      if(!per_patch_vertices) id = shared_id[std::size_t(v)];
-      else {
-        if(last_patch[std::size_t(v)] != p) {
-          last_patch[std::size_t(v)] = p;
-          last_id[std::size_t(v)] = out_vertices.size();
-          out_vertices.push_back({v, p});
-        }
-        id = last_id[std::size_t(v)];
-      }
-      tri[k++] = id;
+      if(!per_patch_vertices) { tri[k++] = shared_id.empty() ? std::size_t(v) : shared_id[std::size_t(v)]; continue; }
+      if(last_patch[std::size_t(v)] != p) { last_patch[std::size_t(v)] = p; last_id[std::size_t(v)] = next_id++; }
+      tri[k++] = last_id[std::size_t(v)];
     }
-    out_faces.push_back(tri);
-    face_patch.push_back(p);
-  }
-
-  const bool binary = encoding == Reeb_graph_ply_encoding::binary_little_endian ||
-                      (encoding == Reeb_graph_ply_encoding::automatic && out_faces.size() >= reeb_graph_binary_ply_faces);
-  const auto precision = os.precision(9);
-  os << "ply\nformat " << (binary ? "binary_little_endian" : "ascii") << " 1.0\ncomment Reeb graph segmentation: the mesh cut along the critical loops, "
-        "one colour per arc (patch)\n"
-     << "element vertex " << out_vertices.size() << "\nproperty float x\nproperty float y\nproperty float z\n";
-  if(per_patch_vertices) os << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
-  os << "element face " << out_faces.size()
-     << "\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
-        "property int patch\nend_header\n";
-  if(binary) {
-    namespace P = Reeb_graph_ply_internal;
-    std::string chunk;
-    chunk.reserve(std::size_t(1) << 20);
-    auto flush = [&](bool force) { if(force || chunk.size() >= (std::size_t(1) << 20) - 64) { os.write(chunk.data(), std::streamsize(chunk.size())); chunk.clear(); } };
-    for(const auto& [v, p] : out_vertices) {
-      const auto& q = m.point(v);
-      P::put_little_endian(chunk, float(to_double(q.x())));
-      P::put_little_endian(chunk, float(to_double(q.y())));
-      P::put_little_endian(chunk, float(to_double(q.z())));
-      if(per_patch_vertices) {
-        const Reeb_graph_color c = reeb_graph_patch_color(p);
-        chunk += char(c.r); chunk += char(c.g); chunk += char(c.b);
-      }
-      flush(false);
-    }
-    for(std::size_t i = 0; i < out_faces.size(); ++i) {
-      const Reeb_graph_color c = reeb_graph_patch_color(face_patch[i]);
-      chunk += char(3);
-      for(int k = 0; k < 3; ++k) P::put_little_endian(chunk, std::int32_t(out_faces[i][k]));
-      chunk += char(c.r); chunk += char(c.g); chunk += char(c.b);
-      P::put_little_endian(chunk, std::int32_t(face_patch[i] == no_reeb_arc ? -1 : long(face_patch[i])));
-      flush(false);
-    }
-    flush(true);
-    os.precision(precision);
-    return;
-  }
-  for(const auto& [v, p] : out_vertices) {
-    const auto& q = m.point(v);
-    os << float(to_double(q.x())) << ' ' << float(to_double(q.y())) << ' ' << float(to_double(q.z()));
-    if(per_patch_vertices) {
-      const Reeb_graph_color c = reeb_graph_patch_color(p);
-      os << ' ' << unsigned(c.r) << ' ' << unsigned(c.g) << ' ' << unsigned(c.b);
-    }
-    os << '\n';
-  }
-  for(std::size_t i = 0; i < out_faces.size(); ++i) {
-    const Reeb_graph_color c = reeb_graph_patch_color(face_patch[i]);
-    os << "3 " << out_faces[i][0] << ' ' << out_faces[i][1] << ' ' << out_faces[i][2] << ' ' << unsigned(c.r) << ' '
-       << unsigned(c.g) << ' ' << unsigned(c.b) << ' ' << (face_patch[i] == no_reeb_arc ? -1 : long(face_patch[i])) << '\n';
-  }
+    write_face(tri, p);
+  };
+  if(per_patch_vertices) for(Face f : order) face_of(f);
+  else for(Face f : m.faces()) face_of(f);
+  if(binary) flush(true);
   os.precision(precision);
 }
 
