@@ -6,7 +6,9 @@
 //
 //   io_benchmark [--mesh FILE] [--levels 0,1,2] [--repeat N] [--cgal-repeat N] [--keep DIR]
 //
-// Prints one markdown row per (mesh, format): the medians of N runs, in seconds.
+// Prints one markdown row per (mesh, format): the medians of N runs, in seconds, of the wall
+// time and of the CPU time of the process (both readers run on one thread; on a shared
+// machine the CPU time is the fairer measure, the wall time includes the waits for a core).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -25,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include <time.h>
 #include <unistd.h>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -59,10 +62,27 @@ Options parse(int argc, char** argv)
   return o;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t0)
+struct Times { double wall = 0, cpu = 0; };
+
+double cpu_seconds()
 {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
+
+class Stopwatch
+{
+public:
+  Stopwatch() : wall_(std::chrono::steady_clock::now()), cpu_(cpu_seconds()) {}
+  Times elapsed() const
+  {
+    return {std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_).count(), cpu_seconds() - cpu_};
+  }
+private:
+  std::chrono::steady_clock::time_point wall_;
+  double cpu_;
+};
 
 double median(std::vector<double> v)
 {
@@ -115,22 +135,22 @@ void write_mesh(const Mesh& m, const std::string& path, const Format& f)
 }
 
 // the package's reader: the result is valid by construction (and checked in the tests)
-double time_ours(const std::string& path, std::size_t& vertices)
+Times time_ours(const std::string& path, std::size_t& vertices)
 {
   Mesh m;
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   CGAL::read_mesh_for_reeb_graph(path, m);
-  const double s = seconds_since(t0);
+  const Times s = watch.elapsed();
   vertices = m.number_of_vertices();
   return s;
 }
 
-double time_cgal(const std::string& path, std::size_t& vertices)
+Times time_cgal(const std::string& path, std::size_t& vertices)
 {
   Mesh m;
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   const bool ok = CGAL::IO::read_polygon_mesh(path, m) && CGAL::is_valid_polygon_mesh(m);
-  const double s = seconds_since(t0);
+  const Times s = watch.elapsed();
   if(!ok) throw std::runtime_error("CGAL::IO::read_polygon_mesh failed on " + path);
   vertices = m.number_of_vertices();
   return s;
@@ -148,8 +168,8 @@ int main(int argc, char** argv)
     fs::create_directories(dir);
     const Format formats[] = {{"OFF ASCII", "off", false}, {"OBJ", "obj", false},
                               {"PLY ASCII", "ply", false}, {"PLY binary", "ply", true}};
-    std::cout << "| mesh | vertices | format | file (MB) | ours (s) | read_polygon_mesh (s) | ratio |\n"
-              << "|---|---|---|---|---|---|---|\n";
+    std::cout << "| mesh | vertices | format | file (MB) | ours wall (s) | ours CPU (s) | read_polygon_mesh wall (s) | "
+                 "read_polygon_mesh CPU (s) | ratio (CPU) |\n|---|---|---|---|---|---|---|---|---|\n";
     Mesh base;
     CGAL::read_mesh_for_reeb_graph(o.mesh, base);
     int level = 0;
@@ -161,15 +181,23 @@ int main(int argc, char** argv)
                                          (f.binary ? "_binary." : ".") + f.extension)).string();
         write_mesh(base, path, f);
         std::size_t vertices = 0, cgal_vertices = 0;
-        std::vector<double> ours, cgal;
-        for(int r = 0; r < o.repeat; ++r) ours.push_back(time_ours(path, vertices));
-        for(int r = 0; r < o.cgal_repeat; ++r) cgal.push_back(time_cgal(path, cgal_vertices));
+        std::vector<double> ours_wall, ours_cpu, cgal_wall, cgal_cpu;
+        for(int r = 0; r < o.repeat; ++r) {
+          const Times t = time_ours(path, vertices);
+          ours_wall.push_back(t.wall);
+          ours_cpu.push_back(t.cpu);
+        }
+        for(int r = 0; r < o.cgal_repeat; ++r) {
+          const Times t = time_cgal(path, cgal_vertices);
+          cgal_wall.push_back(t.wall);
+          cgal_cpu.push_back(t.cpu);
+        }
         if(o.cgal_repeat > 0 && cgal_vertices != vertices) throw std::runtime_error("vertex counts differ on " + path);
-        char row[256];
-        std::snprintf(row, sizeof row, "| %s | %zu | %s | %.0f | %.3f | %s | %s |\n", name.c_str(), vertices, f.name,
-                      double(fs::file_size(path)) / 1e6, median(ours),
-                      o.cgal_repeat ? std::to_string(median(cgal)).substr(0, 6).c_str() : "-",
-                      o.cgal_repeat ? (std::to_string(median(cgal) / median(ours)).substr(0, 5) + "x").c_str() : "-");
+        char row[320], cgal[128] = "- | - | -";
+        if(o.cgal_repeat > 0)
+          std::snprintf(cgal, sizeof cgal, "%.3f | %.3f | %.1fx", median(cgal_wall), median(cgal_cpu), median(cgal_cpu) / median(ours_cpu));
+        std::snprintf(row, sizeof row, "| %s | %zu | %s | %.0f | %.3f | %.3f | %s |\n", name.c_str(), vertices, f.name,
+                      double(fs::file_size(path)) / 1e6, median(ours_wall), median(ours_cpu), cgal);
         std::cout << row << std::flush;
         if(o.keep.empty()) fs::remove(path);
       }

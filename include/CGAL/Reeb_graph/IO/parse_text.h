@@ -133,10 +133,52 @@ inline Number parse_double(std::string_view t, double& out)
   return parse_double_carefully(t, out);
 }
 
-// Parses the whole token as a (possibly signed) integer.
+// The fast paths of the readers: the next number of `p`, a token on its own that parse_double()
+// (or parse_integer()) would read as a plain finite number (or a non-negative integer of at
+// most 18 digits); false, with nothing read, for anything else, which the reader then hands
+// to its complete path, so that every message stays the same.
+inline bool next_plain_double(const char*& p, const char* end, double& out)
+{
+  while(p != end && is_space(*p)) ++p;
+  const char* b = p;
+  const char* digits = (b != end && *b == '-') ? b + 1 : b;
+  if(digits == end || !((*digits >= '0' && *digits <= '9') || *digits == '.')) return false;
+  if(end - digits > 1 && digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X')) return false;
+  double v;
+  const auto res = std::from_chars(b, end, v, std::chars_format::general);
+  if(res.ec != std::errc() || (res.ptr != end && !is_space(*res.ptr)) || !std::isfinite(v)) return false;
+  out = v;
+  p = res.ptr;
+  return true;
+}
+
+inline bool next_plain_index(const char*& p, const char* end, std::uint64_t& out)
+{
+  while(p != end && is_space(*p)) ++p;
+  const char* q = p;
+  std::uint64_t v = 0;
+  while(q != end && q - p < 18 && *q >= '0' && *q <= '9') v = 10 * v + std::uint64_t(*q++ - '0');
+  if(q == p || (q != end && !is_space(*q))) return false;
+  out = v;
+  p = q;
+  return true;
+}
+
+// Parses the whole token as a (possibly signed) integer. A token of at most 18 digits (every
+// index and count of a real file) is read by a plain loop, the others by std::from_chars.
 inline bool parse_integer(std::string_view t, long long& out)
 {
   if(t.empty()) return false;
+  if(t.size() <= 18) {
+    long long v = 0;
+    std::size_t i = 0;
+    for(; i < t.size(); ++i) {
+      const unsigned d = unsigned(static_cast<unsigned char>(t[i])) - unsigned('0');
+      if(d > 9) break;
+      v = 10 * v + (long long)d;
+    }
+    if(i == t.size()) { out = v; return true; }
+  }
   std::string_view s = t;
   if(s[0] == '+') s.remove_prefix(1);
   if(s.empty()) return false;
@@ -212,6 +254,18 @@ public:
       }
       split_tokens(line, tokens);
       if(!tokens.empty()) return true;
+    }
+    return false;
+  }
+
+  // the next line with a non-blank character once the text after `comment` is removed, not
+  // split into tokens (the readers' fast paths parse it directly)
+  bool next_nonblank(std::string_view& line, char comment)
+  {
+    while(next(line)) {
+      const std::size_t pos = line.find(comment);
+      if(pos != std::string_view::npos) line = line.substr(0, pos);
+      for(char c : line) if(!is_space(c)) return true;
     }
     return false;
   }

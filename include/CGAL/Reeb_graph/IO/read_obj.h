@@ -10,6 +10,8 @@
 #include <CGAL/Reeb_graph/IO/parse_text.h>
 
 #include <cstdint>
+#include <cstring>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -89,6 +91,45 @@ void read_obj_face(const std::string& path, std::size_t line_number, std::string
   soup.end_face(tok.size() - 1);
 }
 
+// The usual statements, "v x y z" and "f i j k ..." with positive references (possibly with
+// '/t/n' parts), parsed without splitting the line into tokens; false, with nothing added, for
+// any other line, which then takes the complete path above.
+template <class Point_3>
+bool read_plain_obj_line(std::string_view line, std::size_t line_number, Indexed_soup<Point_3>& soup,
+                         Obj_highest_reference& highest)
+{
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  while(p != end && is_space(*p)) ++p;
+  if(end - p < 2 || (p[0] != 'v' && p[0] != 'f') || p[1] != ' ') return false;
+  if(*p++ == 'v') {
+    double x, y, z;
+    if(!next_plain_double(p, end, x) || !next_plain_double(p, end, y) || !next_plain_double(p, end, z)) return false;
+    if(soup.points.size() >= std::size_t((std::numeric_limits<std::uint32_t>::max)())) return false;
+    soup.points.emplace_back(x, y, z);   // CGAL ignores what follows the coordinates
+    return true;
+  }
+  if(std::memchr(line.data(), '\t', line.size()) != nullptr) return false;
+  const std::size_t first = soup.corners.size();
+  Obj_highest_reference h = highest;
+  for(;;) {
+    while(p != end && is_space(*p)) ++p;
+    if(p == end) break;
+    const char* token = p;
+    std::uint64_t id = 0;
+    while(p != end && p - token < 18 && *p >= '0' && *p <= '9') id = 10 * id + std::uint64_t(*p++ - '0');
+    if(p == token || id == 0 || (p != end && !is_space(*p) && *p != '/')) { soup.corners.resize(first); return false; }
+    while(p != end && !is_space(*p)) ++p;   // the '/t/n' part
+    if(p - token > 255) { soup.corners.resize(first); return false; }
+    if(std::size_t(id) > h.index) { h.index = std::size_t(id); h.line = line_number; h.face = soup.faces; }
+    soup.corners.push_back(std::uint32_t(id - 1));
+  }
+  if(soup.corners.size() - first < 3) { soup.corners.resize(first); return false; }
+  highest = h;
+  soup.end_face(soup.corners.size() - first);
+  return true;
+}
+
 // Reads an OBJ file with the rules of CGAL's reader: one statement per line, the statements it
 // ignores, the statements it rejects.
 template <class Point_3>
@@ -99,6 +140,7 @@ void read_obj(const std::string& path, Indexed_soup<Point_3>& soup, const Reeb_g
   std::vector<std::string_view> tok;
   Obj_highest_reference highest;
   while(lr.next(line)) {
+    if(read_plain_obj_line(line, lr.number, soup, highest)) continue;
     split_tokens(line, tok);
     if(tok.empty() || tok[0][0] == '#') continue;
     const std::string_view s = tok[0];

@@ -209,6 +209,37 @@ void read_off_face(const std::string& path, std::size_t line, std::size_t f, con
   soup.end_face(std::size_t(n));
 }
 
+// The usual lines of a plain OFF file (no colors, normals or w), parsed without splitting them
+// into tokens; false, with nothing added, for any other line, which then takes the complete
+// path above.
+template <class Point_3>
+bool read_plain_off_vertex(std::string_view line, std::vector<Point_3>& points)
+{
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  double x, y, z;
+  if(!next_plain_double(p, end, x) || !next_plain_double(p, end, y) || !next_plain_double(p, end, z)) return false;
+  points.emplace_back(x, y, z);   // CGAL ignores what follows the coordinates
+  return true;
+}
+
+template <class Point_3>
+bool read_plain_off_face(std::string_view line, std::size_t vertices, Indexed_soup<Point_3>& soup)
+{
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  std::uint64_t n = 0;
+  if(!next_plain_index(p, end, n) || n < 3 || n > 64) return false;
+  const std::size_t first = soup.corners.size();
+  for(std::uint64_t c = 0; c < n; ++c) {
+    std::uint64_t id = 0;
+    if(!next_plain_index(p, end, id) || id >= vertices) { soup.corners.resize(first); return false; }
+    soup.corners.push_back(std::uint32_t(id));
+  }
+  soup.end_face(std::size_t(n));   // CGAL ignores what follows the indices
+  return true;
+}
+
 template <class Point_3>
 void read_binary_off(const std::string& path, const Off_header& h, Indexed_soup<Point_3>& soup,
                      const Reeb_graph_read_progress& progress);
@@ -235,19 +266,24 @@ void read_off(const std::string& path, Indexed_soup<Point_3>& soup, const Reeb_g
   const std::uintmax_t bytes = lr.bytes_left();
   soup.points.reserve(std::size_t((std::min)(std::uintmax_t(h.vertices), bytes / 6)));
   bool vertex_colored = false, face_colored = false;
+  const bool plain = !h.colors && !h.normals && !h.homogeneous;
   for(std::size_t i = 0; i < h.vertices; ++i) {
-    if(!lr.next_content(line, tok, '#'))
+    if(!lr.next_nonblank(line, '#'))
       fail(path, "truncated file: the header declares " + std::to_string(h.vertices) +
                  " vertices, the file ends after " + std::to_string(i) + " (line " +
                  std::to_string(lr.number) + "; wrong counts in the header?)");
+    if(plain && read_plain_off_vertex(line, soup.points)) continue;
+    split_tokens(line, tok);
     read_off_vertex(path, lr.number, i, h, keyword, tok, vertex_colored, soup.points);
   }
   soup.corners.reserve(3 * std::size_t((std::min)(std::uintmax_t(h.faces), bytes / 8)));
   for(std::size_t f = 0; f < h.faces; ++f) {
-    if(!lr.next_content(line, tok, '#'))
+    if(!lr.next_nonblank(line, '#'))
       fail(path, "truncated file: the header declares " + std::to_string(h.faces) +
                  " faces, the file ends after " + std::to_string(f) + " (line " +
                  std::to_string(lr.number) + "; wrong counts in the header?)");
+    if(!h.colors && read_plain_off_face(line, h.vertices, soup)) continue;
+    split_tokens(line, tok);
     read_off_face(path, lr.number, f, h, tok, face_colored, soup);
   }
   if(lr.next_content(line, tok, '#'))

@@ -183,7 +183,10 @@ struct Ply_value
 class Ply_data
 {
 public:
-  Ply_data(Line_reader& lr, Ply_format format) : lr_(lr), format_(format) {}
+  Ply_data(Line_reader& lr, Ply_format format)
+    : lr_(lr), format_(format),
+      swap_(format != Ply_format::ascii && host_is_little_endian() != (format == Ply_format::binary_little_endian))
+  {}
 
   bool ascii() const { return format_ == Ply_format::ascii; }
   std::size_t line() const { return lr_.number; }
@@ -195,8 +198,7 @@ public:
     if(ascii()) return read_ascii(size, is_float, v);
     unsigned char b[8];
     if(!lr_.read_bytes(b, std::size_t(size))) return false;
-    const bool host_little = host_is_little_endian();
-    if(host_little != (format_ == Ply_format::binary_little_endian)) std::reverse(b, b + size);
+    if(swap_) std::reverse(b, b + size);
     v.number = binary_to_double(b, size, is_float, is_signed);
     v.single = float(v.number);
     return true;
@@ -285,6 +287,7 @@ private:
 
   Line_reader& lr_;
   Ply_format format_;
+  bool swap_;   // binary data in the other byte order than the host's
   std::vector<std::string_view> tokens_;
   std::size_t next_ = 0;
 };
@@ -349,9 +352,9 @@ private:
     if(!v.parsed)
       fail(path_, where(e, item) + ": property '" + p.name + "' is " + quote_token(v.text) + ", not a number");
     const int coordinate = !is_vertex ? -1 : int(k) == h_.xyz[0] ? 0 : int(k) == h_.xyz[1] ? 1 : int(k) == h_.xyz[2] ? 2 : -1;
-    const std::string text = data_.ascii() ? " " + quote_token(v.text) : std::string();
     if(!std::isfinite(v.number)) {
-      if(coordinate >= 0) fail(path_, where(e, item) + " has a non-finite coordinate" + text);
+      if(coordinate >= 0)
+        fail(path_, where(e, item) + " has a non-finite coordinate" + (data_.ascii() ? " " + quote_token(v.text) : std::string()));
       if(data_.ascii())
         fail(path_, where(e, item) + ": property '" + p.name + "' is " + quote_token(v.text) +
                     " (CGAL's PLY reader cannot read non-finite numbers)");
