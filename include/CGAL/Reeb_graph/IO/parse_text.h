@@ -216,7 +216,8 @@ public:
     std::error_code ec;
     size_ = std::filesystem::file_size(path, ec);
     if(ec) size_ = 0;
-    buffer_.resize(chunk);
+    // a small file gets a buffer of its size (+1 to see the end at the first read)
+    buffer_.resize(std::size_t((std::min)(std::uintmax_t(chunk), (std::max)(size_, std::uintmax_t(4095)) + 1)));
   }
 
   std::size_t number = 0;   // of the last line handed out
@@ -300,8 +301,8 @@ private:
 
   struct File_closer { void operator()(std::FILE* f) const { std::fclose(f); } };
 
-  // keeps the unread bytes, appends the next chunk of the file (growing the buffer when one
-  // line is longer than the buffer)
+  // keeps the unread bytes, appends the next chunk of the file (growing the buffer when the
+  // bytes kept, part of one long line, fill more than half of it)
   void refill()
   {
     const std::size_t kept = end_ - begin_;
@@ -311,7 +312,7 @@ private:
       begin_ = 0;
     }
     end_ = kept;
-    if(buffer_.size() - end_ < chunk / 2) buffer_.resize(buffer_.size() * 2);
+    if(end_ > buffer_.size() / 2) buffer_.resize(buffer_.size() * 2);
     const std::size_t got = std::fread(buffer_.data() + end_, 1, buffer_.size() - end_, file_.get());
     end_ += got;
     if(got == 0) {
