@@ -28,5 +28,9 @@ if(REEB_GRAPH_BUILD_EXAMPLES)
     add_test(NAME example_reeb_graph_prune COMMAND reeb_graph --prune 5%)
     set_tests_properties(example_reeb_graph_prune PROPERTIES PASS_REGULAR_EXPRESSION
       "removed 0 minima and 0 maxima.*reeb graph: 6 nodes, 7 arcs, 2 loops")
+    # --quiet is accepted, and the summary ends with the time of each step of the tool
+    add_test(NAME example_reeb_graph_quiet COMMAND reeb_graph --quiet)
+    set_tests_properties(example_reeb_graph_quiet PROPERTIES PASS_REGULAR_EXPRESSION
+      "reeb graph: 6 nodes, 7 arcs, 2 loops.*steps \\(s\\): read [0-9.e-]+, build the mesh [0-9.e-]+, compute [0-9.e-]+, write")
   endif()
 endif()
