@@ -125,6 +125,8 @@ public:
     rdbuf()->pubsetbuf(buffer_.data(), std::streamsize(buffer_.size()));
     open(path, std::ios::binary);
   }
+  // the stream is flushed here, while the buffer (a member, destroyed before the base) lives
+  ~Buffered_ofstream() { if(is_open()) close(); }
 private:
   std::vector<char> buffer_;
 };
@@ -137,6 +139,7 @@ void write_file(const std::string& path, const std::function<void(std::ostream&)
   {
     Buffered_ofstream out(tmp);
     if(out) write(out);
+    out.close();   // a failed flush shows here
     if(!out) { std::remove(tmp.c_str()); throw CGAL::Reeb_graph_error("cannot write " + path); }
   }
   if(std::rename(tmp.c_str(), path.c_str()) != 0) {
