@@ -123,6 +123,8 @@ one frame plus a block of rows of about 32 MB, whatever the number of frames.
 class Reeb_graph_frame_reader
 {
 public:
+  /// reads and checks `path`, which must have `expected_count` lines of values (one per file
+  /// vertex: `report.file_vertices` for a mesh read with `read_mesh_for_reeb_graph()`)
   Reeb_graph_frame_reader(const std::string& path, std::size_t expected_count)
     : path_(path), vertices_(expected_count)
   {
