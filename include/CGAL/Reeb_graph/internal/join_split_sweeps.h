@@ -1,0 +1,240 @@
+// Copyright (c) 2026 The Reeb_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Step 3 of the loop-saddle path: union-find sweeps over the vertices in the vertex order,
+// upward (the join tree: how the components of the sublevel sets merge) and downward (the
+// split tree, for the superlevel sets). Each sweep builds its augmented merge tree, and can
+// tell, at every saddle, which components its sectors meet.
+
+#ifndef CGAL_REEB_GRAPH_INTERNAL_JOIN_SPLIT_SWEEPS_H
+#define CGAL_REEB_GRAPH_INTERNAL_JOIN_SPLIT_SWEEPS_H
+
+#include <CGAL/Reeb_graph/internal/classify_critical_points.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Reeb_graph_internal {
+
+constexpr std::uint32_t no_node = std::uint32_t(-1);
+
+// The graph the sweeps run on. Nodes [0, n) are the input vertices numbered by rank in the vertex
+// order (`by_rank` gives their input indices); nodes n + i are virtual nodes at the level of the
+// vertex of rank `virtual_level[i]` (sorted). Absent nodes (vertices on no face, the saddles
+// replaced by virtual nodes) are not swept and are no one's neighbour.
+// The link of a vertex that is not a saddle has one run below it and one above (or none): all
+// its swept neighbours are in one component, which one of them tells. So such a vertex only keeps
+// one neighbour below and one above (`below`, `above`); the others (saddles, vertices next to a
+// cut) and the virtual nodes have a row of all their neighbours. Numbered by rank, a sweep reads
+// these in memory order, and the neighbours of a vertex, close to it in value, have ranks close
+// to its own.
+struct Sweep_graph
+{
+  static constexpr std::uint32_t with_row = std::uint32_t(1) << 31;   // in `Links`: a row number
+  static constexpr std::uint32_t absent_node = no_node - 1;
+
+  // A neighbour below and one above (ranks, or no_node), or both with_row | the row, or both
+  // absent_node: one place to read per node and sweep.
+  struct Links { std::uint32_t below, above; };
+
+  const std::vector<std::uint32_t>* by_rank = nullptr;
+  std::vector<Links> links;   // by rank
+  std::vector<std::uint32_t> virtual_level, virtual_row;
+  std::vector<std::uint32_t> row_start{0}, row_nodes;
+  std::vector<char> row_is_full;   // all the neighbours (else one per sector of a saddle)
+
+  std::uint32_t input_size() const { return std::uint32_t(links.size()); }
+  std::size_t size() const { return links.size() + virtual_level.size(); }
+  std::uint32_t level(std::uint32_t v) const { return v < input_size() ? v : virtual_level[v - input_size()]; }
+  static bool is_row(std::uint32_t x) { return x < absent_node && (x & with_row) != 0; }
+  bool has_row(std::uint32_t r) const { return is_row(links[r].below); }
+  bool is_absent(std::uint32_t r) const { return links[r].below == absent_node; }
+
+  // Appends a row; returns its number.
+  template <class Range>
+  std::uint32_t add_row(const Range& nodes, bool full = false)
+  {
+    row_nodes.insert(row_nodes.end(), nodes.begin(), nodes.end());
+    row_start.push_back(std::uint32_t(row_nodes.size()));
+    row_is_full.push_back(full);
+    return std::uint32_t(row_start.size() - 2);
+  }
+  std::uint32_t row_of(std::uint32_t r) const { return links[r].below & ~with_row; }
+  void give_row(std::uint32_t r, std::uint32_t row) { links[r].below = links[r].above = with_row | row; }
+  std::uint32_t* row_begin(std::uint32_t row) { return row_nodes.data() + row_start[row]; }
+  std::uint32_t* row_end(std::uint32_t row) { return row_nodes.data() + row_start[row + 1]; }
+
+  // Calls f(v) for every present node in increasing (upward) or decreasing level; the virtual
+  // nodes of one level come together, in the place of their (absent) vertex.
+  template <bool upward, class F>
+  void for_each_in_order(const F& f) const
+  {
+    const std::uint32_t n = input_size(), nv = std::uint32_t(virtual_level.size());
+    for(std::uint32_t step = 0, k = 0; step < n; ++step) {
+      const std::uint32_t r = upward ? step : n - 1 - step;
+      for(; k < nv && virtual_level[upward ? k : nv - 1 - k] == r; ++k) f(n + (upward ? k : nv - 1 - k));
+      if(!is_absent(r)) f(r);
+    }
+  }
+};
+
+// The sectors of `v`, the maximal runs of its link on one side of its level, in rotation order:
+// one link vertex of each. A border vertex's link is a path, from the link vertex after the
+// border to the one before it; a closed link starts at a change of side.
+template <class Mesh, class Order>
+void saddle_sectors(typename boost::graph_traits<Mesh>::vertex_descriptor v, const Mesh& m,
+                    const Order& order, std::vector<std::size_t>& link, std::vector<std::size_t>& sectors)
+{
+  const std::size_t iv = v;
+  const auto last = last_incoming_halfedge(v, m);
+  link.clear();
+  for(auto h : halfedges_around_target(last, m)) link.push_back(source(h, m));
+  const std::size_t k = link.size();
+  auto lower = [&](std::size_t i) { return order.less(link[i % k], iv); };
+  std::size_t start = 1 % k;   // after the border halfedge, which comes first
+  if(!is_border(last, m))
+    for(start = 0; start < k && lower(start) == lower(start + k - 1); ++start) {}
+  sectors.clear();
+  for(std::size_t i = start; i < start + k; ++i)
+    if(sectors.empty() || lower(i) != lower(i - 1)) sectors.push_back(link[i % k]);
+}
+
+// The graph of the input vertices of `m`, numbered by rank (`rank` is the inverse of `by_rank`):
+// a saddle's row holds one vertex of each of its sectors (which are all its swept neighbours
+// need), in rotation order.
+template <class Mesh, class Order>
+void make_sweep_graph(const Mesh& m, const Order& order, const std::vector<Vertex_class>& classes,
+                      const std::vector<std::uint32_t>& by_rank, const std::vector<std::uint32_t>& rank, Sweep_graph& g)
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  const std::size_t n = by_rank.size();
+  g = Sweep_graph();
+  g.by_rank = &by_rank;
+  g.links.resize(n);
+  auto rank_of = [&rank](std::uint32_t v) { return v == std::uint32_t(-1) ? no_node : rank[v]; };
+  std::vector<std::size_t> link, sectors;
+  std::vector<std::uint32_t> row;
+  // By index: the classes and the mesh are read in memory order.
+  for(std::size_t v = 0; v < n; ++v) {
+    const Vertex_class& c = classes[v];
+    const std::uint32_t r = rank[v];
+    if(c.isolated) {
+      g.links[r] = {Sweep_graph::absent_node, Sweep_graph::absent_node};
+      continue;
+    }
+    if(c.type != Critical_point_type::saddle) {
+      g.links[r] = {rank_of(c.lower_neighbour), rank_of(c.upper_neighbour)};
+      continue;
+    }
+    saddle_sectors(vertex_descriptor(typename Mesh::size_type(v)), m, order, link, sectors);
+    row.clear();
+    for(std::size_t u : sectors) row.push_back(rank[u]);
+    g.give_row(r, g.add_row(row));
+  }
+}
+
+// The augmented merge tree of one sweep: every node but the last one of its component has a
+// parent, the node at which its component grows next (above it in the join tree, below it in
+// the split tree). The children are kept as a count and a xor, which is the child when there is
+// one: all that the merge of the two trees needs.
+struct Merge_tree
+{
+  struct Node { std::uint32_t parent, children, child_xor; };
+  std::vector<Node> nodes;
+  Node& operator[](std::uint32_t v) { return nodes[v]; }
+  std::uint32_t parent(std::uint32_t v) const { return nodes[v].parent; }
+};
+
+// A sweep that only builds the tree.
+struct No_sweep_visitor
+{
+  template <class Find>
+  void before_union(std::uint32_t, const std::uint32_t*, std::size_t, const Find&) {}
+  void after_union(std::uint32_t, std::uint32_t) {}
+};
+
+// The union-find sets of a sweep, by rank (so that finds stay short), each with its top: the
+// node swept last, where its component grows from.
+struct Sweep_sets
+{
+  std::vector<std::uint32_t> parent, top;
+  std::vector<unsigned char> rank;
+
+  void reset(std::size_t n) { parent.resize(n); top.resize(n); rank.assign(n, 0); }
+  std::uint32_t find(std::uint32_t x)
+  {
+    while(parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  std::uint32_t unite(std::uint32_t a, std::uint32_t b)
+  {
+    if(rank[a] < rank[b]) std::swap(a, b);
+    parent[b] = a;
+    if(rank[a] == rank[b]) ++rank[a];
+    return a;
+  }
+};
+
+// Sweeps `g` upward (join tree) or downward (split tree). At each node v, the roots of the
+// distinct components of its swept neighbours are found; their tops become its children and
+// they join v. The visitor is told before (the roots, and `find` for any swept node) and after
+// (the root of the joined component). Most nodes meet one component, through one neighbour.
+// The tree goes into `t`, whose memory is reused.
+template <bool upward, class Visitor>
+void sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& visit, Merge_tree& t)
+{
+  const std::uint32_t n = g.input_size();
+  t.nodes.assign(g.size(), {no_node, 0, 0});
+  sets.reset(g.size());
+  auto find = [&sets](std::uint32_t x) { return sets.find(x); };
+  const Sweep_graph::Links* links = g.links.data();
+  std::vector<std::uint32_t> roots;
+  auto meet = [&](std::uint32_t u, std::uint32_t lv) {
+    const std::uint32_t lu = u < n ? u : g.virtual_level[u - n];
+    if(upward ? lu >= lv : lu <= lv) return;
+    const std::uint32_t r = sets.find(u);
+    for(std::uint32_t x : roots) if(x == r) return;
+    roots.push_back(r);
+  };
+  g.for_each_in_order<upward>([&](std::uint32_t v) {
+    const std::uint32_t x = v < n ? (upward ? links[v].below : links[v].above) : Sweep_graph::with_row | g.virtual_row[v - n];
+    if(x != no_node && !(x & Sweep_graph::with_row)) {   // v joins the component of x
+      const std::uint32_t r = sets.find(x), top = sets.top[r];
+      visit.before_union(v, &r, 1, find);
+      t[top].parent = v;
+      t[v].child_xor = top;
+      t[v].children = 1;
+      sets.parent[v] = r;
+      sets.top[r] = v;
+      visit.after_union(v, r);
+      return;
+    }
+    roots.clear();
+    if(x != no_node) {
+      const std::uint32_t row = x & ~Sweep_graph::with_row, lv = g.level(v);
+      for(std::uint32_t k = g.row_start[row]; k != g.row_start[row + 1]; ++k) meet(g.row_nodes[k], lv);
+    }
+    visit.before_union(v, roots.data(), roots.size(), find);
+    sets.parent[v] = v;
+    std::uint32_t root = v;
+    for(std::uint32_t r : roots) {
+      const std::uint32_t top = sets.top[r];
+      t[top].parent = v;
+      t[v].child_xor ^= top;
+      root = sets.unite(root, r);
+    }
+    t[v].children = std::uint32_t(roots.size());
+    sets.top[root] = v;
+    visit.after_union(v, root);
+  });
+}
+
+} // namespace Reeb_graph_internal
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,144 @@
+// Copyright (c) 2026 The Reeb_graph developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Step 4 of the loop-saddle path: the saddles that the join and split sweeps settle, and the
+// others, the loop saddles, whose contours are traced and cut.
+//
+// At a saddle s, a lower sectors' side curves (the level-set components just below f(s)
+// touching s) are the down-arcs of the graph, b upper ones its up-arcs. The join sweep counts
+// j, the distinct components of {f < f(s)} that the lower sectors meet, the split sweep m, the
+// same above; j <= a <= (lower sectors), m <= b <= (upper sectors). A deficit j < a or m < b
+// means that s is the highest or the lowest node of a cycle of the graph. s is settled, j = a
+// and m = b, when
+// - j and m equal the numbers of lower and upper sectors (then so do a and b), or
+// - s is inside the surface, j + m = k + 2 (k its multiplicity), and its contour cannot reach
+//   the border: a contour made of closed loops has a + b = k + 2. A contour that reaches the
+//   border along a direction of s joins, across the border edge where it ends, the components
+//   of the two sectors beside that direction: each then holds a border edge that crosses the
+//   level of s. A simple saddle needs all four directions open for a + b = 4 (two open ones
+//   leave a + b = 3); a multiple saddle is traced when any direction may be open.
+// Every cycle of the graph has a highest node with a deficit, so cutting along the contours of
+// the saddles that are not settled leaves pieces whose Reeb graphs are trees.
+
+#ifndef CGAL_REEB_GRAPH_INTERNAL_LOOP_SADDLES_H
+#define CGAL_REEB_GRAPH_INTERNAL_LOOP_SADDLES_H
+
+#include <CGAL/Reeb_graph/internal/classify_critical_points.h>
+#include <CGAL/Reeb_graph/internal/join_split_sweeps.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Reeb_graph_internal {
+
+// What the two sweeps saw at one saddle: per side (0 below, 1 above) its sectors and the
+// components they meet, and which sectors (bit = rotation index) meet a component holding a
+// border edge across the level of the saddle.
+struct Saddle_sweep
+{
+  std::uint32_t sectors[2] = {0, 0}, components[2] = {0, 0};
+  std::uint64_t border_sides = 0;
+};
+
+// Whether the contour of an inner saddle of multiplicity k may reach the border: a direction
+// can only be open when the sectors on both sides of it meet the border.
+inline bool may_reach_border(int k, std::size_t sectors, std::uint64_t border_sides)
+{
+  auto at = [&](std::size_t i) { return (border_sides >> (i % sectors)) & 1u; };
+  if(k == 1) return border_sides == 0xF;
+  for(std::size_t i = 0; i < sectors; ++i)
+    if(at(i) && at(i + 1)) return true;
+  return false;
+}
+
+inline bool is_settled(const Vertex_class& c, const Saddle_sweep& s)
+{
+  if(s.components[0] == s.sectors[0] && s.components[1] == s.sectors[1]) return true;
+  if(c.on_border || s.components[0] + s.components[1] != std::uint32_t(c.multiplicity) + 2) return false;
+  return !may_reach_border(c.multiplicity, s.sectors[0] + s.sectors[1], s.border_sides);
+}
+
+// The visitor of the sweeps over the input vertices (nodes = ranks): it records, at every
+// saddle, what its sectors meet, and keeps per component the number of border edges from it
+// to vertices not swept yet (the border edges across the current level). The saddles are met
+// in the order of `saddles` (by rank) upward, in the reverse order downward.
+template <bool upward, class Mesh, class Order>
+class Saddle_sweep_visitor
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+
+public:
+  Saddle_sweep_visitor(const Mesh& m, const Order& order, const Sweep_graph& g, const std::vector<Vertex_class>& classes,
+                       bool has_border, std::vector<Saddle_sweep>& out)
+    : m_(m), order_(order), g_(g), by_rank_(*g.by_rank), has_border_(has_border), out_(out),
+      next_(upward ? 0 : out.size())
+  {
+    if(has_border) across_.assign(by_rank_.size(), 0);
+    kind_.assign(by_rank_.size(), 0);   // what each vertex needs, by rank: read in sweep order
+    for(std::size_t r = 0; r < by_rank_.size(); ++r) {
+      const Vertex_class& c = classes[by_rank_[r]];
+      kind_[r] = (c.type == Critical_point_type::saddle && !c.isolated ? saddle : 0) | (c.on_border ? border : 0);
+    }
+  }
+
+  template <class Find>
+  void before_union(std::uint32_t v, const std::uint32_t* roots, std::size_t count, const Find& find)
+  {
+    const unsigned char kind = kind_[v];
+    if(kind & saddle) record(v, find, out_[upward ? next_++ : --next_]);
+    if(!has_border_) return;
+    across_here_ = 0;
+    for(std::size_t i = 0; i < count; ++i) across_here_ += across_[roots[i]];
+    if(kind & border) {
+      const std::size_t iv = by_rank_[v];
+      for(auto h : halfedges_around_target(halfedge(vertex_descriptor(typename Mesh::size_type(iv)), m_), m_))
+        if(is_border(h, m_) || is_border(opposite(h, m_), m_))
+          across_here_ += is_swept(source(h, m_), iv) ? -1 : 1;
+    }
+  }
+
+  void after_union(std::uint32_t, std::uint32_t root) { if(has_border_) across_[root] = across_here_; }
+
+private:
+  bool is_swept(std::size_t u, std::size_t v) const { return order_.less(u, v) == upward; }
+
+  // The row of saddle v holds one vertex per sector, in rotation order.
+  template <class Find>
+  void record(std::uint32_t v, const Find& find, Saddle_sweep& s)
+  {
+    const std::uint32_t row = g_.row_of(v);
+    const int side = upward ? 0 : 1;
+    roots_.clear();
+    for(std::uint32_t i = 0; i < g_.row_start[row + 1] - g_.row_start[row]; ++i) {
+      const std::uint32_t u = g_.row_nodes[g_.row_start[row] + i];
+      if((u < v) != upward) continue;
+      ++s.sectors[side];
+      const std::uint32_t r = find(u);
+      if(std::find(roots_.begin(), roots_.end(), r) == roots_.end()) roots_.push_back(r);
+      if(has_border_ && across_[r] > 0) s.border_sides |= i < 64 ? std::uint64_t(1) << i : ~std::uint64_t(0);
+    }
+    s.components[side] = std::uint32_t(roots_.size());
+  }
+
+  const Mesh& m_;
+  const Order& order_;
+  const Sweep_graph& g_;
+  const std::vector<std::uint32_t>& by_rank_;
+  const bool has_border_;
+  std::vector<Saddle_sweep>& out_;
+  std::size_t next_;
+  enum : unsigned char { saddle = 1, border = 2 };
+  std::vector<unsigned char> kind_;
+  std::vector<std::int32_t> across_;   // per root
+  std::int32_t across_here_ = 0;
+  std::vector<std::uint32_t> roots_;
+};
+
+} // namespace Reeb_graph_internal
+} // namespace CGAL
+
+#endif
