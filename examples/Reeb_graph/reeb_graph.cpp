@@ -1,6 +1,7 @@
 // reeb_graph: the command-line tool of the package.
 //
-//   reeb_graph [MESH] [--function SPEC] [--scalars FILE] [--json FILE|-] [--out DIR] [--persistence EPS[%]] [--prune EPS[%]] [--quiet]
+//   reeb_graph [MESH] [--function SPEC] [--scalars FILE] [--json FILE|-] [--out DIR] [--persistence EPS[%]] [--prune EPS[%]]
+//              [--contouring auto|all|loop] [--quiet]
 //
 // Reads a triangle mesh (OFF, OBJ or PLY; without MESH, the bundled genus-2 surface), takes
 // a scalar function (default: height along a fixed generic direction), computes its Reeb
