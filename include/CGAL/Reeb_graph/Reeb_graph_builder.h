@@ -69,9 +69,11 @@ mesh only is done once, in the constructor: validation of the indices, and a pri
 the mesh (with a check of its faces) unless it is a `Surface_mesh<Point_3>` read through its own
 points and indices, which is then read in place. Each call classifies the vertices (the walk
 around each vertex also finds the non-manifold ones and the faces that are not triangles),
-traces the critical contours, copies the faces around the contours and the critical points
-(into buffers kept from one call to the next), cuts them along the contours, labels the
-patches and assembles the graph. The cut of the whole
+then takes one of two paths (`set_contouring()`): it traces the critical contours, copies the
+faces around the contours and the critical points (into buffers kept from one call to the
+next), cuts them along the contours, labels the patches and assembles the graph; or it sorts
+the vertices, settles most saddles by join and split sweeps, traces and cuts only the loop
+saddles and glues the contour trees of the pieces (see the user manual). The cut of the whole
 mesh is made only when asked for (`cut_mesh()`). This is the tool for time-varying
 functions; `compute_reeb_graph()` is one call of it.
 
