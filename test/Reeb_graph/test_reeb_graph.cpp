@@ -142,12 +142,10 @@ bool agrees_with_reference(Mesh& m, const std::vector<double>& values, const std
   const Result loop = compute(m, values, CGAL::Reeb_graph_contouring::loop_saddles);
   bool agree = same_graph_and_vertex_arcs(all, loop, what);
   for(const Result* r : {&all, &loop}) {
-    const auto contouring = r == &all ? CGAL::Reeb_graph_contouring::all_saddles : CGAL::Reeb_graph_contouring::loop_saddles;
     check_invariants(m, values, *r, what);
     const reference::Labelled_multigraph got = labelled(r->rg);
     if(expected == got) continue;
-    std::cerr << what << (contouring == CGAL::Reeb_graph_contouring::all_saddles ? " (all saddles)" : " (loop saddles)")
-              << ": differs from the reference: " << reference::first_difference(expected, got) << std::endl;
+    std::cerr << what << (r == &all ? " (all saddles)" : " (loop saddles)") << ": differs from the reference: " << reference::first_difference(expected, got) << std::endl;
     agree = false;
   }
   return agree;

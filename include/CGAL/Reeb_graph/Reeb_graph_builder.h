@@ -156,7 +156,7 @@ public:
       return;
     }
     loop_saddle_graph(order, rg, lap);
-    complete_all_saddles_ = [order_ptr](Reeb_graph_builder& b) { b.complete_all_saddles(order_ptr); };
+    complete_all_saddles_ = [order_ptr](Reeb_graph_builder& b) { b.make_all_saddle_cut(order_ptr); };
   }
 
   /// Sets which saddles the next computations trace (`Reeb_graph_contouring::automatic` by
@@ -555,7 +555,7 @@ private:
   }
 
   template <class Order>
-  void complete_all_saddles(const std::shared_ptr<Order>& order_ptr)
+  void make_all_saddle_cut(const std::shared_ptr<Order>& order_ptr)
   {
     const Reeb_graph_step_times times = times_;
     const std::size_t traced = traced_saddles_;
