@@ -344,8 +344,11 @@ private:
     if(all_walked) return;
     std::vector<std::size_t> incoming(num_vertices(m), 0);
     for(auto h : halfedges(m)) ++incoming[std::size_t(target(h, m))];
-    for(auto v : vertices(m))
-      if(incoming[std::size_t(v)] != classes_[std::size_t(v)].rotation) throw_not_manifold(v);
+    for(auto v : vertices(m)) {
+      const auto h = halfedge(v, m);
+      const std::size_t walked = h == boost::graph_traits<Cut_mesh>::null_halfedge() ? 0 : halfedges_around_target(h, m).size();
+      if(incoming[std::size_t(v)] != walked) throw_not_manifold(v);
+    }
   }
 
   [[noreturn]] static void throw_not_triangle_mesh()
@@ -442,6 +445,7 @@ private:
     const Reeb_graph_internal::Glued_graph glued = glued_contour_trees(order, lap);
     build_loop_saddle_graph(glued, order, rg);
     lap(times_.assemble);
+    lap(times_.assemble);
   }
 
   template <class Order>
@@ -451,12 +455,15 @@ private:
     const std::vector<std::uint32_t> by_rank = RGI::vertices_in_order(order);
     std::vector<std::uint32_t> rank(by_rank.size());
     for(std::uint32_t r = 0; r < by_rank.size(); ++r) rank[by_rank[r]] = r;
+    // The classes are read in memory order, the few saddles then sorted by rank.
     saddles_by_value_.clear();
     bool has_border = false;
-    for(std::uint32_t v : by_rank) {
+    for(std::size_t v = 0; v < classes_.size(); ++v) {
       if(classes_[v].type == Critical_point_type::saddle && !classes_[v].isolated) saddles_by_value_.push_back(v);
       has_border = has_border || classes_[v].on_border;
     }
+    std::sort(saddles_by_value_.begin(), saddles_by_value_.end(),
+              [&rank](std::size_t a, std::size_t b) { return rank[a] < rank[b]; });
     lap(times_.sort);
     RGI::Sweep_graph g;
     RGI::make_sweep_graph(base(), order, classes_, by_rank, rank, g);
@@ -475,8 +482,17 @@ private:
     lap(times_.trace);
     if(!traced.empty()) {
       cut_along_loop_saddles(order, traced, rank, g, lap);
-      RGI::sweep_merge_tree<true>(g, sets, RGI::No_sweep_visitor(), join);
-      RGI::sweep_merge_tree<false>(g, sets, RGI::No_sweep_visitor(), split);
+      // The cut changes nothing below the lowest traced saddle and above the highest one: the
+      // sweeps of the cut surface go on from there.
+      std::uint32_t lowest = rank[traced.front()], highest = lowest;
+      for(std::size_t s : traced) {
+        lowest = (std::min)(lowest, rank[s]);
+        highest = (std::max)(highest, rank[s]);
+      }
+      RGI::restart_sweep<true>(g, lowest, sets, join);
+      RGI::sweep_merge_tree<true>(g, sets, RGI::No_sweep_visitor(), join, lowest);
+      RGI::restart_sweep<false>(g, highest, sets, split);
+      RGI::sweep_merge_tree<false>(g, sets, RGI::No_sweep_visitor(), split, highest);
       lap(times_.sweeps);
     }
     sets = RGI::Sweep_sets();
@@ -484,7 +500,7 @@ private:
     join = RGI::Merge_tree();
     split = RGI::Merge_tree();
     lap(times_.contour_tree);
-    return RGI::glue_contour_trees(g, ct, classes_, loop_node_of_vertex_, loop_arc_of_vertex_);
+    return RGI::glue_contour_trees(g, ct, classes_, loop_arc_of_vertex_);
   }
 
   template <class Order>
@@ -505,12 +521,11 @@ private:
   template <class Order, class ReebGraph>
   void build_loop_saddle_graph(const Reeb_graph_internal::Glued_graph& glued, const Order& order, ReebGraph& rg)
   {
-    ReebGraph(glued.nodes.size()).swap(rg);   // all the nodes at once
-    for(std::size_t i = 0; i < glued.nodes.size(); ++i) {
-      const std::size_t v = glued.nodes[i];
-      Reeb_graph_internal::fill_reeb_graph_node(rg[typename boost::graph_traits<ReebGraph>::vertex_descriptor(i)], v,
-                                                input_vertex_[v], classes_[v], typename Traits::FT(order.value(v)), point(v));
-    }
+    rg.clear();   // not swap(): boost's adjacency_list::swap copies both graphs
+    for(std::size_t v : glued.nodes)
+      Reeb_graph_internal::fill_reeb_graph_node(rg[add_vertex(rg)], v, input_vertex_[v], classes_[v],
+                                                typename Traits::FT(order.value(v)), point(v));
+    loop_nodes_ = glued.nodes;
     loop_arc_ends_.clear();
     for(std::size_t i = 0; i < glued.arcs.size(); ++i) {
       const auto& a = glued.arcs[i];
@@ -575,7 +590,11 @@ private:
     auto disagree = [](const char* what) {
       throw Reeb_graph_error(std::string("internal error: the all-saddle and loop-saddle graphs differ (") + what + ")");
     };
-    if(assembly_.node_of_vertex != loop_node_of_vertex_ || num_edges(all) != loop_arc_ends_.size()) disagree("nodes or arcs");
+    const std::size_t nodes = std::count_if(assembly_.node_of_vertex.begin(), assembly_.node_of_vertex.end(),
+                                            [](std::size_t x) { return x != Reeb_graph_internal::none; });
+    if(nodes != loop_nodes_.size() || num_edges(all) != loop_arc_ends_.size()) disagree("nodes or arcs");
+    for(std::size_t i = 0; i < loop_nodes_.size(); ++i)
+      if(assembly_.node_of_vertex[loop_nodes_[i]] != i) disagree("nodes");
     const std::size_t none = Reeb_graph_internal::none;
     std::vector<std::size_t> loop_of(num_edges(all), none);
     std::vector<char> used(loop_arc_ends_.size(), 0);
@@ -637,9 +656,9 @@ private:
   Reeb_graph_contouring used_ = Reeb_graph_contouring::all_saddles;
   std::size_t traced_saddles_ = 0;
   std::size_t memory_limit_ = Reeb_graph_internal::available_memory();
-  // The loop-saddle path's graph: node and arc of every input vertex, ends of every arc; and
+  // The loop-saddle path's graph: its nodes, the arc of every input vertex, the ends of every arc; and
   // the completion of the all-saddle cut, pending after a computation by that path.
-  std::vector<std::size_t> loop_node_of_vertex_;
+  std::vector<std::size_t> loop_nodes_;   // input vertex of every node
   std::vector<std::uint32_t> loop_arc_of_vertex_;
   std::vector<std::pair<std::size_t, std::size_t> > loop_arc_ends_;
   mutable std::function<void(Reeb_graph_builder&)> complete_all_saddles_;

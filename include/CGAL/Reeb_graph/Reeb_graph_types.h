@@ -24,7 +24,7 @@ namespace CGAL {
 
 /// \ingroup PkgReebGraphRef
 /// The kind of critical point a node of the Reeb graph stands for.
-enum class Critical_point_type { minimum, saddle, maximum, regular };
+enum class Critical_point_type : unsigned char { minimum, saddle, maximum, regular };
 
 /// \ingroup PkgReebGraphRef
 /// Name of a critical point type: "minimum", "saddle", "maximum" or "regular".

@@ -22,21 +22,20 @@ namespace Reeb_graph_internal {
 struct Vertex_class
 {
   Critical_point_type type = Critical_point_type::regular;
-  int multiplicity = 0;
   bool on_border = false;
   bool isolated = false;   // no incident face: not part of the surface
-  // For the manifold check: the halfedges met around the vertex, and whether two of them are
-  // on the border (the faces then form several fans).
+  // For the manifold check: whether two halfedges around the vertex are on the border (its
+  // faces then form several fans).
   bool several_borders = false;
-  std::uint32_t rotation = 0;
+  int multiplicity = 0;
   // One link vertex below v and one above (-1 when there is none), for the sweeps of the
   // loop-saddle path: when v is not a saddle, all its link below (above) is one run.
   std::uint32_t lower_neighbour = std::uint32_t(-1), upper_neighbour = std::uint32_t(-1);
 };
 
-// What the walks around all the vertices met: their halfedges (each one once when every vertex
-// is manifold), whether a face they crossed is not a triangle, and whether a vertex met the
-// border twice.
+// What the walks around the vertices met: their halfedges (each one once when every vertex is
+// manifold), whether a face they crossed is not a triangle, and whether a vertex met the border
+// twice.
 struct Vertex_walks
 {
   std::size_t halfedges = 0;
@@ -58,11 +57,10 @@ last_incoming_halfedge(typename boost::graph_traits<Mesh>::vertex_descriptor v, 
 // One rotation around v. The halfedges h around v come in link order, and the link edge in
 // face(h) joins source(h) to the source of the next halfedge: a sign change when the level of
 // v separates them. A border halfedge has no face, so for a border vertex the link is a path
-// (the count does not depend on where the rotation starts). Sets `non_triangle` when a face
-// around v is not a triangle.
+// (the count does not depend on where the rotation starts). Adds what the walk met to `walks`.
 template <class Mesh, class Order>
 Vertex_class classify_vertex(typename boost::graph_traits<Mesh>::vertex_descriptor v,
-                             const Mesh& m, const Order& order, bool& non_triangle)
+                             const Mesh& m, const Order& order, Vertex_walks& walks)
 {
   Vertex_class c;
   const auto h0 = halfedge(v, m);
@@ -76,12 +74,12 @@ Vertex_class classify_vertex(typename boost::graph_traits<Mesh>::vertex_descript
     const auto g = next(h, m), h_next = opposite(g, m);
     const bool next_lower = order.less(std::size_t(source(h_next, m)), iv);
     (h_lower ? c.lower_neighbour : c.upper_neighbour) = std::uint32_t(source(h, m));
-    ++c.rotation;
+    ++walks.halfedges;
     if(is_border(h, m)) {
-      if(c.on_border) c.several_borders = true;
+      if(c.on_border) c.several_borders = walks.several_borders = true;
       c.on_border = true;
     } else {
-      if(next(next(g, m), m) != h) non_triangle = true;
+      if(next(next(g, m), m) != h) walks.non_triangle = true;
       if(!any_face) { first_lower = h_lower; any_face = true; }
       if(h_lower != next_lower) ++changes;
     }
@@ -114,16 +112,12 @@ Vertex_walks classify_vertices(const Mesh& m, const Order& order, std::vector<Ve
   std::atomic<std::size_t> halfedges(0);
   std::atomic<bool> non_triangle(false), several_borders(false);
   for_each_range<ConcurrencyTag>(classes.size(), [&](std::size_t begin, std::size_t end) {
-    std::size_t walked = 0;
-    bool bad_face = false, bad_border = false;
-    for(std::size_t i = begin; i != end; ++i) {
-      classes[i] = classify_vertex(vertex_descriptor(typename Mesh::size_type(i)), m, order, bad_face);
-      walked += classes[i].rotation;
-      bad_border = bad_border || classes[i].several_borders;
-    }
-    halfedges += walked;
-    if(bad_face) non_triangle = true;
-    if(bad_border) several_borders = true;
+    Vertex_walks walks;
+    for(std::size_t i = begin; i != end; ++i)
+      classes[i] = classify_vertex(vertex_descriptor(typename Mesh::size_type(i)), m, order, walks);
+    halfedges += walks.halfedges;
+    if(walks.non_triangle) non_triangle = true;
+    if(walks.several_borders) several_borders = true;
   });
   Vertex_walks walks;
   walks.halfedges = halfedges;

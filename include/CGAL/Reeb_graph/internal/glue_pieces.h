@@ -226,11 +226,10 @@ struct Glued_graph
 };
 
 // Glues the arcs of the contour trees of the pieces of `g`: the virtual nodes of a saddle
-// become the saddle. Fills `node_of_vertex` and `arc_of_vertex` (input indices; none / the arc
-// number).
+// become the saddle. Fills `arc_of_vertex` (by input index: the arc number, or no_node for the
+// nodes and the vertices on no face).
 inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_arcs& ct,
                                       const std::vector<Vertex_class>& classes,
-                                      std::vector<std::size_t>& node_of_vertex,
                                       std::vector<std::uint32_t>& arc_of_vertex)
 {
   const std::uint32_t n = g.input_size();
@@ -255,7 +254,6 @@ inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_a
     if(k != 1) throw Reeb_graph_error("internal error: a piece meets a cut saddle along several curves");
   auto is_node = [&](std::uint32_t r) { return below[r] != 1 || above[r] != 1; };
   Glued_graph out;
-  node_of_vertex.assign(n, none);
   std::vector<std::uint32_t> node_number(n, no_node);
   for(std::uint32_t r = 0; r < n; ++r) {
     if(!is_node(r)) continue;
@@ -267,7 +265,6 @@ inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_a
       throw Reeb_graph_error(os.str());
     }
     node_number[r] = std::uint32_t(out.nodes.size());
-    node_of_vertex[v] = out.nodes.size();
     out.nodes.push_back(v);
   }
   // Every arc of the glued trees from a node starts an arc of the graph, which goes up through

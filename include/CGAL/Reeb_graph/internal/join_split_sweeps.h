@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -69,13 +70,16 @@ struct Sweep_graph
   std::uint32_t* row_begin(std::uint32_t row) { return row_nodes.data() + row_start[row]; }
   std::uint32_t* row_end(std::uint32_t row) { return row_nodes.data() + row_start[row + 1]; }
 
-  // Calls f(v) for every present node in increasing (upward) or decreasing level; the virtual
-  // nodes of one level come together, in the place of their (absent) vertex.
+  // Calls f(v) for every present node in increasing (upward) or decreasing level, from level
+  // `first` on; the virtual nodes of one level come together, in the place of their (absent)
+  // vertex.
   template <bool upward, class F>
-  void for_each_in_order(const F& f) const
+  void for_each_in_order(std::uint32_t first, const F& f) const
   {
     const std::uint32_t n = input_size(), nv = std::uint32_t(virtual_level.size());
-    for(std::uint32_t step = 0, k = 0; step < n; ++step) {
+    std::uint32_t k = 0;
+    while(k < nv && (upward ? virtual_level[k] < first : virtual_level[nv - 1 - k] > first)) ++k;
+    for(std::uint32_t step = upward ? first : n - 1 - first; step < n; ++step) {
       const std::uint32_t r = upward ? step : n - 1 - step;
       for(; k < nv && virtual_level[upward ? k : nv - 1 - k] == r; ++k) f(n + (upward ? k : nv - 1 - k));
       if(!is_absent(r)) f(r);
@@ -88,20 +92,21 @@ struct Sweep_graph
 // border to the one before it; a closed link starts at a change of side.
 template <class Mesh, class Order>
 void saddle_sectors(typename boost::graph_traits<Mesh>::vertex_descriptor v, const Mesh& m,
-                    const Order& order, std::vector<std::size_t>& link, std::vector<std::size_t>& sectors)
+                    const Order& order, std::vector<std::pair<std::size_t, bool> >& link,
+                    std::vector<std::size_t>& sectors)
 {
   const std::size_t iv = v;
   const auto last = last_incoming_halfedge(v, m);
-  link.clear();
-  for(auto h : halfedges_around_target(last, m)) link.push_back(source(h, m));
+  link.clear();   // (link vertex, whether it is below v)
+  for(auto h : halfedges_around_target(last, m)) link.emplace_back(source(h, m), order.less(source(h, m), iv));
   const std::size_t k = link.size();
-  auto lower = [&](std::size_t i) { return order.less(link[i % k], iv); };
+  auto previous = [k](std::size_t i) { return i == 0 ? k - 1 : i - 1; };
   std::size_t start = 1 % k;   // after the border halfedge, which comes first
   if(!is_border(last, m))
-    for(start = 0; start < k && lower(start) == lower(start + k - 1); ++start) {}
+    for(start = 0; start < k && link[start].second == link[previous(start)].second; ++start) {}
   sectors.clear();
-  for(std::size_t i = start; i < start + k; ++i)
-    if(sectors.empty() || lower(i) != lower(i - 1)) sectors.push_back(link[i % k]);
+  for(std::size_t t = 0, i = start % k; t < k; ++t, i = (i + 1 == k ? 0 : i + 1))
+    if(t == 0 || link[i].second != link[previous(i)].second) sectors.push_back(link[i].first);
 }
 
 // The graph of the input vertices of `m`, numbered by rank (`rank` is the inverse of `by_rank`):
@@ -117,7 +122,8 @@ void make_sweep_graph(const Mesh& m, const Order& order, const std::vector<Verte
   g.by_rank = &by_rank;
   g.links.resize(n);
   auto rank_of = [&rank](std::uint32_t v) { return v == std::uint32_t(-1) ? no_node : rank[v]; };
-  std::vector<std::size_t> link, sectors;
+  std::vector<std::pair<std::size_t, bool> > link;
+  std::vector<std::size_t> sectors;
   std::vector<std::uint32_t> row;
   // By index: the classes and the mesh are read in memory order.
   for(std::size_t v = 0; v < n; ++v) {
@@ -180,17 +186,48 @@ struct Sweep_sets
   }
 };
 
+// Makes `t` and `sets` what a sweep of `g` has made once it has swept the input nodes before
+// level `first` (below it upward, above it downward), from `t`, the tree of a sweep of a graph
+// that was the same up to there: its nodes there keep their children, their components are read
+// from their parents, and everything later is cleared.
+template <bool upward>
+void restart_sweep(const Sweep_graph& g, std::uint32_t first, Sweep_sets& sets, Merge_tree& t)
+{
+  const std::uint32_t n = g.input_size();
+  auto swept = [&](std::uint32_t v) { return v < n && (upward ? v < first : v > first); };
+  sets.reset(g.size());
+  t.nodes.resize(g.size());
+  for(std::uint32_t v = 0; v < t.nodes.size(); ++v) {
+    if(!swept(v)) t[v] = {no_node, 0, 0};
+    else if(!swept(t[v].parent)) t[v].parent = no_node;   // the top of its component
+  }
+  // Each swept node's parent was swept after it: going back from the last one, the parent's
+  // root is known first.
+  for(std::uint32_t step = 0; step < n; ++step) {
+    const std::uint32_t v = upward ? n - 1 - step : step;
+    if(!swept(v)) continue;
+    const std::uint32_t p = t[v].parent, root = p == no_node ? v : sets.parent[p];
+    sets.parent[v] = root;
+    sets.top[root] = root;
+  }
+}
+
 // Sweeps `g` upward (join tree) or downward (split tree). At each node v, the roots of the
 // distinct components of its swept neighbours are found; their tops become its children and
 // they join v. The visitor is told before (the roots, and `find` for any swept node) and after
 // (the root of the joined component). Most nodes meet one component, through one neighbour.
-// The tree goes into `t`, whose memory is reused.
+// The tree goes into `t`, whose memory is reused. With `first`, the sweep goes on from
+// there after `restart_sweep`.
 template <bool upward, class Visitor>
-void sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& visit, Merge_tree& t)
+void sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& visit, Merge_tree& t,
+                      std::uint32_t first = no_node)
 {
   const std::uint32_t n = g.input_size();
-  t.nodes.assign(g.size(), {no_node, 0, 0});
-  sets.reset(g.size());
+  if(first == no_node) {
+    first = upward ? 0 : n - 1;
+    t.nodes.assign(g.size(), {no_node, 0, 0});
+    sets.reset(g.size());
+  }
   auto find = [&sets](std::uint32_t x) { return sets.find(x); };
   const Sweep_graph::Links* links = g.links.data();
   std::vector<std::uint32_t> roots;
@@ -201,7 +238,7 @@ void sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& visit, M
     for(std::uint32_t x : roots) if(x == r) return;
     roots.push_back(r);
   };
-  g.for_each_in_order<upward>([&](std::uint32_t v) {
+  g.for_each_in_order<upward>(first, [&](std::uint32_t v) {
     const std::uint32_t x = v < n ? (upward ? links[v].below : links[v].above) : Sweep_graph::with_row | g.virtual_row[v - n];
     if(x != no_node && !(x & Sweep_graph::with_row)) {   // v joins the component of x
       const std::uint32_t r = sets.find(x), top = sets.top[r];
