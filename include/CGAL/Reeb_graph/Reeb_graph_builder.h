@@ -26,6 +26,8 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <boost/iterator/transform_iterator.hpp>
+
 #include <algorithm>
 #include <iterator>
 #include <chrono>
@@ -517,7 +519,7 @@ private:
   }
 
   // The nodes and arcs of the glued graph into `rg`; each arc is embedded through its lower
-  // node, the centroids of four quarters of its vertices, and its upper node.
+  // node, the centroids of up to four groups of its vertices, and its upper node.
   template <class Order, class ReebGraph>
   void build_loop_saddle_graph(const Reeb_graph_internal::Glued_graph& glued, const Order& order, ReebGraph& rg)
   {
@@ -539,21 +541,21 @@ private:
 
   const Point_3& point(std::size_t v) const { return base().point(vertex_descriptor(typename Cut_mesh::size_type(v))); }
 
-  // `members`: the vertices of the arc, upward, split into four quarters of (nearly) equal
-  // counts: no function value is read, and the bins follow where the vertices are.
+  // `members`: the vertices of the arc, upward, split into consecutive groups of (nearly) equal
+  // counts, one per 16 vertices and at most four: no function value is read, the groups follow
+  // where the vertices are, and the many short arcs of a noisy function get one centroid.
   std::vector<Point_3> arc_embedding(std::size_t lower, std::size_t upper, const std::uint32_t* members,
-                                     const std::uint32_t* members_end)
+                                     const std::uint32_t* members_end) const
   {
-    const std::size_t bins = 4, count = std::size_t(members_end - members);
+    const std::size_t count = std::size_t(members_end - members), groups = (std::min)(std::size_t(4), (count + 15) / 16);
+    auto point_of = [this](std::uint32_t v) -> const Point_3& { return point(v); };
     std::vector<Point_3> poly;
-    poly.reserve(bins + 2);
+    poly.reserve(groups + 2);
     poly.push_back(point(lower));
-    for(std::size_t b = 0; b < bins; ++b) {
-      const std::uint32_t *first = members + b * count / bins, *last = members + (b + 1) * count / bins;
-      if(first == last) continue;
-      bin_.clear();
-      for(const std::uint32_t* k = first; k != last; ++k) bin_.push_back(point(*k));
-      poly.push_back(traits_.construct_barycenter_object()(bin_));
+    for(std::size_t b = 0; b < groups; ++b) {
+      const std::uint32_t *first = members + b * count / groups, *last = members + (b + 1) * count / groups;
+      poly.push_back(traits_.construct_barycenter_object()(CGAL::make_range(boost::make_transform_iterator(first, point_of),
+                                                                            boost::make_transform_iterator(last, point_of))));
     }
     poly.push_back(point(upper));
     return poly;
@@ -662,7 +664,6 @@ private:
   std::vector<std::uint32_t> loop_arc_of_vertex_;
   std::vector<std::pair<std::size_t, std::size_t> > loop_arc_ends_;
   mutable std::function<void(Reeb_graph_builder&)> complete_all_saddles_;
-  std::vector<Point_3> bin_;   // the points of one bin of an arc embedding
   std::vector<std::size_t> saddles_by_value_;
 };
 

@@ -156,6 +156,11 @@ struct Merge_tree
   std::uint32_t parent(std::uint32_t v) const { return nodes[v].parent; }
 };
 
+// The capacity to reserve for the nodes of a sweep of n nodes, so that the sweeps of the cut
+// surface (n nodes and the virtual ones) do not move the arrays: reserved memory that is not
+// written costs no page.
+inline std::size_t with_room_for_cut(std::size_t n) { return n + n / 16 + 64; }
+
 // A sweep that only builds the tree.
 struct No_sweep_visitor
 {
@@ -171,7 +176,17 @@ struct Sweep_sets
   std::vector<std::uint32_t> parent, top;
   std::vector<unsigned char> rank;
 
-  void reset(std::size_t n) { parent.resize(n); top.resize(n); rank.assign(n, 0); }
+  void reset(std::size_t n)
+  {
+    if(parent.capacity() < n) {   // with room for the virtual nodes of a cut, not touched before
+      parent.reserve(with_room_for_cut(n));
+      top.reserve(with_room_for_cut(n));
+      rank.reserve(with_room_for_cut(n));
+    }
+    parent.resize(n);
+    top.resize(n);
+    rank.assign(n, 0);
+  }
   std::uint32_t find(std::uint32_t x)
   {
     while(parent[x] != x) x = parent[x] = parent[parent[x]];
@@ -225,6 +240,7 @@ void sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& visit, M
   const std::uint32_t n = g.input_size();
   if(first == no_node) {
     first = upward ? 0 : n - 1;
+    t.nodes.reserve(with_room_for_cut(g.size()));
     t.nodes.assign(g.size(), {no_node, 0, 0});
     sets.reset(g.size());
   }

@@ -54,21 +54,52 @@ bool sort_in_vertex_order(std::vector<Keyed_value>& keyed, const Less& less)
   return std::is_sorted(keyed.begin(), keyed.end(), before);
 }
 
+// The indices of `values` in the order `less` (by value first), into `sorted`: the indices are
+// put into about n/4 buckets by value, each bucket is sorted with `less`, and one more pass
+// checks the result: false when `less` disagrees with the values, or when they cannot be
+// bucketed (all equal, or a range that overflows). Sorting indices, not (value, index) pairs,
+// writes a quarter of the bytes, and the values stay in place (they fit a cache better).
+template <class Less>
+bool sort_indices_by_value(const std::vector<double>& values, const Less& less, std::vector<std::uint32_t>& sorted)
+{
+  const std::size_t n = values.size();
+  sorted.clear();
+  if(n == 0) return true;
+  auto before = [&](std::uint32_t a, std::uint32_t b) { return less(values[a], a, values[b], b); };
+  const auto range = std::minmax_element(values.begin(), values.end());
+  const double low = *range.first;
+  const std::size_t buckets = n / 4 + 1;
+  const double scale = double(buckets) / (*range.second - low);
+  if(!(scale > 0 && scale < std::numeric_limits<double>::infinity())) return false;
+  auto bucket = [&](double v) { return (std::min)(std::size_t((v - low) * scale), buckets - 1); };
+  std::vector<std::uint32_t> end(buckets, 0);   // of each bucket, then (once filled) its start
+  for(double v : values) ++end[bucket(v)];
+  std::partial_sum(end.begin(), end.end(), end.begin());
+  sorted.resize(n);
+  for(std::size_t i = n; i-- > 0;) sorted[--end[bucket(values[i])]] = std::uint32_t(i);
+  for(std::size_t b = 0; b < buckets; ++b) {   // insertion sorts: a bucket holds a few indices
+    std::uint32_t *first = sorted.data() + end[b], *last = sorted.data() + (b + 1 < buckets ? end[b + 1] : n);
+    for(std::uint32_t* i = first + 1; i < last; ++i) {
+      const std::uint32_t x = *i;
+      std::uint32_t* j = i;
+      for(; j != first && before(x, j[-1]); --j) *j = j[-1];
+      *j = x;
+    }
+  }
+  for(std::size_t k = 1; k < n; ++k)
+    if(before(sorted[k], sorted[k - 1])) return false;
+  return true;
+}
+
 // The vertices of `order` (a `Vertex_order`) from first to last: by buckets of double values,
 // else, or when the traits' order is not by value first, by one comparison sort.
 template <class Order>
 std::vector<std::uint32_t> vertices_in_order(const Order& order)
 {
-  const std::size_t n = order.size();
-  std::vector<std::uint32_t> sorted(n);
-  if constexpr(std::is_same<typename Order::value_type, double>::value) {
-    std::vector<Keyed_value> keyed(n);
-    for(std::size_t i = 0; i < n; ++i) keyed[i] = {order.value(i), std::uint32_t(i)};
-    if(n == 0 || sort_in_vertex_order(keyed, order.less_in_vertex_order())) {
-      for(std::size_t r = 0; r < n; ++r) sorted[r] = keyed[r].index;
-      return sorted;
-    }
-  }
+  std::vector<std::uint32_t> sorted;
+  if constexpr(std::is_same<typename Order::value_type, double>::value)
+    if(sort_indices_by_value(order.values(), order.less_in_vertex_order(), sorted)) return sorted;
+  sorted.resize(order.size());
   std::iota(sorted.begin(), sorted.end(), std::uint32_t(0));
   std::sort(sorted.begin(), sorted.end(), [&order](std::uint32_t a, std::uint32_t b) { return order.less(a, b); });
   return sorted;
