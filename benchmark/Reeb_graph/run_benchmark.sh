@@ -8,7 +8,7 @@
 #   benchmark/Reeb_graph/run_benchmark.sh [--quick] [more options of reeb_graph_benchmark]
 #
 # --quick: smaller meshes and budgets (about 2 minutes once built); without it the full run
-# (about 25 minutes). Environment: REEB_GRAPH_BENCH_BUILD (build folder, default build-bench
+# (about 45 minutes). Environment: REEB_GRAPH_BENCH_BUILD (build folder, default build-bench
 # at the repository root), REEB_GRAPH_MESHES (folder of the shared .off meshes),
 # REEB_GRAPH_BENCH_JOBS (make -j, default 1: the machine is shared),
 # REEB_GRAPH_BENCH_REVISION (benchmark the package headers of this commit, e.g. HEAD, taken
