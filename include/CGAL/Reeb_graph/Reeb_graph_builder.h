@@ -447,7 +447,6 @@ private:
     const Reeb_graph_internal::Glued_graph glued = glued_contour_trees(order, lap);
     build_loop_saddle_graph(glued, order, rg);
     lap(times_.assemble);
-    lap(times_.assemble);
   }
 
   template <class Order>
@@ -658,8 +657,8 @@ private:
   Reeb_graph_contouring used_ = Reeb_graph_contouring::all_saddles;
   std::size_t traced_saddles_ = 0;
   std::size_t memory_limit_ = Reeb_graph_internal::available_memory();
-  // The loop-saddle path's graph: its nodes, the arc of every input vertex, the ends of every arc; and
-  // the completion of the all-saddle cut, pending after a computation by that path.
+  // The loop-saddle path's graph: its nodes, the arc of every input vertex, the ends of every
+  // arc; and the completion of the all-saddle cut, pending after a computation by that path.
   std::vector<std::size_t> loop_nodes_;   // input vertex of every node
   std::vector<std::uint32_t> loop_arc_of_vertex_;
   std::vector<std::pair<std::size_t, std::size_t> > loop_arc_ends_;
