@@ -49,8 +49,7 @@ struct Sweep_order
   { return upward ? less(f[a], id[a], f[b], id[b]) : less(f[b], id[b], f[a], id[a]); }
 };
 
-using Reeb_graph_internal::Keyed_value;
-using Reeb_graph_internal::sort_in_vertex_order;
+using Reeb_graph_internal::sort_indices_by_value;
 
 // The extrema (of rank-numbered vertices, swept upward for minima, downward for maxima) whose
 // persistence (elder rule: of two merging components, the one of the younger extremum dies)
@@ -242,19 +241,15 @@ simplify_scalar_function(const TriangleMesh& tm, VertexScalarMap f, VertexValueM
   }
   const Traits traits = parameters::choose_parameter<Traits>(parameters::get_parameter(np, internal_np::geom_traits));
   const auto less = traits.less_in_vertex_order_object();
-  std::vector<RF::Keyed_value> keyed(n);
-  for(std::size_t i = 0; i < n; ++i) keyed[i] = {g[i], std::uint32_t(i)};
-  g = {};
-  if(!RF::sort_in_vertex_order(keyed, less)) RF::fail(fn, "the vertex order of the traits does not order the vertices by value");
-  std::vector<std::uint32_t> id(n);   // by rank
+  std::vector<std::uint32_t> id;   // by rank
+  if(!RF::sort_indices_by_value(g, less, id)) RF::fail(fn, "the vertex order of the traits does not order the vertices by value");
   std::vector<std::uint32_t> rank(n);
   std::vector<double> h(n);          // the values by rank
   for(std::size_t r = 0; r < n; ++r) {
-    h[r] = keyed[r].value;
-    id[r] = keyed[r].index;
+    h[r] = g[id[r]];
     rank[id[r]] = std::uint32_t(r);
   }
-  keyed = {};
+  g = {};
   const RF::Vertex_adjacency adj =
       Reeb_graph_internal::numbered_vertex_adjacency(tm, [&](auto v) { return rank[static_cast<std::size_t>(get(vim, v))]; }, n);
   rank = {};

@@ -7,8 +7,6 @@
 #ifndef CGAL_REEB_GRAPH_INTERNAL_SORT_IN_VERTEX_ORDER_H
 #define CGAL_REEB_GRAPH_INTERNAL_SORT_IN_VERTEX_ORDER_H
 
-#include <CGAL/assertions.h>
-
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -20,66 +18,40 @@
 namespace CGAL {
 namespace Reeb_graph_internal {
 
-// A vertex's value with its index, sorted as a pair: the comparisons then read no other array.
-struct Keyed_value { double value; std::uint32_t index; };
-
-// Sorts `keyed` in the order `less`, which must order by value first (the flooding relies on
-// it too). The pairs are put into about n/4 buckets by value, each bucket is sorted with `less`,
-// and one more pass checks the result with it: false when `less` disagrees with the values.
-// On noisy values this is twice as fast as a sort of all pairs.
-template <class Less>
-bool sort_in_vertex_order(std::vector<Keyed_value>& keyed, const Less& less)
-{
-  auto before = [&less](const Keyed_value& a, const Keyed_value& b) { return less(a.value, a.index, b.value, b.index); };
-  const std::size_t n = keyed.size();
-  CGAL_precondition(n > 0);
-  const auto range = std::minmax_element(keyed.begin(), keyed.end(),
-                                         [](const Keyed_value& a, const Keyed_value& b) { return a.value < b.value; });
-  const double low = range.first->value;
-  const std::size_t buckets = n / 4 + 1;
-  const double scale = double(buckets) / (range.second->value - low);
-  if(!(scale > 0 && scale < std::numeric_limits<double>::infinity())) {   // all equal, or the range overflows
-    std::sort(keyed.begin(), keyed.end(), before);
-    return true;
-  }
-  auto bucket = [&](double v) { return (std::min)(std::size_t((v - low) * scale), buckets - 1); };
-  std::vector<std::uint32_t> start(buckets + 1, 0);
-  for(const Keyed_value& x : keyed) ++start[bucket(x.value) + 1];
-  std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<Keyed_value> sorted(n);
-  std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
-  for(const Keyed_value& x : keyed) sorted[next[bucket(x.value)]++] = x;
-  keyed.swap(sorted);
-  for(std::size_t b = 0; b + 1 < start.size(); ++b) std::sort(keyed.begin() + start[b], keyed.begin() + start[b + 1], before);
-  return std::is_sorted(keyed.begin(), keyed.end(), before);
-}
-
-// The indices of `values` in the order `less` (by value first), into `sorted`: the indices are
-// put into about n/4 buckets by value, each bucket is sorted with `less`, and one more pass
-// checks the result: false when `less` disagrees with the values, or when they cannot be
-// bucketed (all equal, or a range that overflows). Sorting indices, not (value, index) pairs,
-// writes a quarter of the bytes, and the values stay in place (they fit a cache better).
+// The indices of `values` in the order `less`, into `sorted`. `less` must order by value first
+// (the sweeps and floods rely on it): the indices are put into about n/4 buckets by value, each
+// bucket is sorted with `less`, and one more pass checks the result: false when `less`
+// disagrees with the values. Values that cannot be bucketed (all equal, or a range that
+// overflows) are sorted with `less` alone. Sorting indices, not (value, index) pairs, writes a
+// quarter of the bytes, and the values stay in place (they fit a cache better).
 template <class Less>
 bool sort_indices_by_value(const std::vector<double>& values, const Less& less, std::vector<std::uint32_t>& sorted)
 {
   const std::size_t n = values.size();
-  sorted.clear();
-  if(n == 0) return true;
   auto before = [&](std::uint32_t a, std::uint32_t b) { return less(values[a], a, values[b], b); };
+  sorted.resize(n);
+  if(n == 0) return true;
   const auto range = std::minmax_element(values.begin(), values.end());
   const double low = *range.first;
   const std::size_t buckets = n / 4 + 1;
   const double scale = double(buckets) / (*range.second - low);
-  if(!(scale > 0 && scale < std::numeric_limits<double>::infinity())) return false;
+  if(!(scale > 0 && scale < std::numeric_limits<double>::infinity())) {
+    std::iota(sorted.begin(), sorted.end(), std::uint32_t(0));
+    std::sort(sorted.begin(), sorted.end(), before);
+    return true;
+  }
   auto bucket = [&](double v) { return (std::min)(std::size_t((v - low) * scale), buckets - 1); };
   std::vector<std::uint32_t> end(buckets, 0);   // of each bucket, then (once filled) its start
   for(double v : values) ++end[bucket(v)];
   std::partial_sum(end.begin(), end.end(), end.begin());
-  sorted.resize(n);
   for(std::size_t i = n; i-- > 0;) sorted[--end[bucket(values[i])]] = std::uint32_t(i);
-  for(std::size_t b = 0; b < buckets; ++b) {   // insertion sorts: a bucket holds a few indices
+  for(std::size_t b = 0; b < buckets; ++b) {
     std::uint32_t *first = sorted.data() + end[b], *last = sorted.data() + (b + 1 < buckets ? end[b + 1] : n);
-    for(std::uint32_t* i = first + 1; i < last; ++i) {
+    if(last - first > 16) {   // clustered values: one bucket can hold most of them
+      std::sort(first, last, before);
+      continue;
+    }
+    for(std::uint32_t* i = first + 1; i < last; ++i) {   // a bucket usually holds a few indices
       const std::uint32_t x = *i;
       std::uint32_t* j = i;
       for(; j != first && before(x, j[-1]); --j) *j = j[-1];
