@@ -449,6 +449,15 @@ TEST_CASE("automatic contouring: all saddles on a smooth function, loop saddles 
     CHECK(labelled(rg) == labelled(compute(m, values).rg));
     m.remove_property_map(f);
   }
+  // Long contours (L = 0.51 n), but every saddle carries a loop (s = 2g): the loop-saddle path
+  // would trace them all too, so the all-saddle path is the cheaper one.
+  Mesh five = test_meshes::genus_surface(5, 3);
+  auto f = function_map(five, test_meshes::height_values(five, dx, dy, dz));
+  CGAL::Reeb_graph_builder<Mesh> builder(five);
+  Graph rg;
+  builder(f, rg);
+  CHECK_EQUAL(builder.number_of_saddles(), std::size_t(10));
+  CHECK(builder.contouring_used() == CGAL::Reeb_graph_contouring::all_saddles);
 }
 
 TEST_CASE("loop saddles: the segmentation made afterwards numbers its patches as the graph's arcs")

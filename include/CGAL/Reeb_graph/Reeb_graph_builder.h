@@ -145,7 +145,7 @@ public:
     }
     lap(times_.order);
     classify_checking_mesh(order);
-    collect_critical_vertices();
+    collect_saddles();
     lap(times_.classify);
     make_whole_cut_ = nullptr;
     complete_all_saddles_ = nullptr;
@@ -154,6 +154,7 @@ public:
       used_ = Reeb_graph_internal::loop_saddles_are_cheaper(base(), order, saddles_by_value_)
               ? Reeb_graph_contouring::loop_saddles : Reeb_graph_contouring::all_saddles;
     if(used_ == Reeb_graph_contouring::all_saddles) {
+      std::vector<Reeb_graph_internal::Link_ends>().swap(link_ends_);
       all_saddle_graph(order_ptr, rg, lap);
       return;
     }
@@ -328,7 +329,7 @@ private:
   template <class Order>
   void classify_checking_mesh(const Order& order)
   {
-    check_mesh(Reeb_graph_internal::classify_vertices<ConcurrencyTag>(base(), order, classes_));
+    check_mesh(Reeb_graph_internal::classify_vertices<ConcurrencyTag>(base(), order, classes_, link_ends_));
   }
 
   // A vertex whose faces form several fans around it has no single link to classify: the
@@ -387,16 +388,21 @@ private:
     return saddles;
   }
 
-  // The critical vertices, and the saddles (sorted later, by the path that is taken).
-  void collect_critical_vertices()
+  // The saddles in index order (sorted later, by the path that is taken).
+  void collect_saddles()
   {
     saddles_by_value_.clear();
-    critical_.clear();
-    for(std::size_t v = 0; v < classes_.size(); ++v) {
-      if(classes_[v].isolated || classes_[v].type == Critical_point_type::regular) continue;
-      critical_.push_back(v);
-      if(classes_[v].type == Critical_point_type::saddle) saddles_by_value_.push_back(v);
-    }
+    for(std::size_t v = 0; v < classes_.size(); ++v)
+      if(classes_[v].type == Critical_point_type::saddle && !classes_[v].isolated) saddles_by_value_.push_back(v);
+  }
+
+  // The vertices that are not regular.
+  std::vector<std::size_t> critical_vertices() const
+  {
+    std::vector<std::size_t> critical;
+    for(std::size_t v = 0; v < classes_.size(); ++v)
+      if(!classes_[v].isolated && classes_[v].type != Critical_point_type::regular) critical.push_back(v);
+    return critical;
   }
 
   struct Stopwatch
@@ -422,7 +428,7 @@ private:
     trace_contours(order, saddles_in_processing_order());
     Reeb_graph_internal::check_cut_fits_in_memory(critical_contour_length(), contours_.size(), memory_limit_);
     lap(times_.trace);
-    Reeb_graph_internal::Contour_cutter<Traits, Order>(base(), order, traits_).cut_part(contours_, critical_, part_);
+    Reeb_graph_internal::Contour_cutter<Traits, Order>(base(), order, traits_).cut_part(contours_, critical_vertices(), part_);
     lap(times_.cut);
     const std::size_t patches = Reeb_graph_internal::label_patches(base(), part_, outside_);
     lap(times_.patches);
@@ -456,18 +462,14 @@ private:
     const std::vector<std::uint32_t> by_rank = RGI::vertices_in_order(order);
     std::vector<std::uint32_t> rank(by_rank.size());
     for(std::uint32_t r = 0; r < by_rank.size(); ++r) rank[by_rank[r]] = r;
-    // The classes are read in memory order, the few saddles then sorted by rank.
-    saddles_by_value_.clear();
-    bool has_border = false;
-    for(std::size_t v = 0; v < classes_.size(); ++v) {
-      if(classes_[v].type == Critical_point_type::saddle && !classes_[v].isolated) saddles_by_value_.push_back(v);
-      has_border = has_border || classes_[v].on_border;
-    }
+    const bool has_border = std::any_of(classes_.begin(), classes_.end(),
+                                        [](const RGI::Vertex_class& c) { return c.on_border; });
     std::sort(saddles_by_value_.begin(), saddles_by_value_.end(),
               [&rank](std::size_t a, std::size_t b) { return rank[a] < rank[b]; });
     lap(times_.sort);
     RGI::Sweep_graph g;
-    RGI::make_sweep_graph(base(), order, classes_, by_rank, rank, g);
+    RGI::make_sweep_graph(base(), order, classes_, link_ends_, by_rank, rank, g);
+    std::vector<Reeb_graph_internal::Link_ends>().swap(link_ends_);   // frees it
     std::vector<RGI::Saddle_sweep> at_saddle(saddles_by_value_.size());
     RGI::Sweep_sets sets;
     RGI::Merge_tree join, split;
@@ -522,8 +524,8 @@ private:
   template <class Order, class ReebGraph>
   void build_loop_saddle_graph(const Reeb_graph_internal::Glued_graph& glued, const Order& order, ReebGraph& rg)
   {
-    rg.clear();   // not swap(): boost's adjacency_list::swap copies both graphs
-    for(std::size_t v : glued.nodes)
+    Reeb_graph_internal::clear_for_nodes(rg, glued.nodes.size());
+    for(std::uint32_t v : glued.nodes)
       Reeb_graph_internal::fill_reeb_graph_node(rg[add_vertex(rg)], v, input_vertex_[v], classes_[v],
                                                 typename Traits::FT(order.value(v)), point(v));
     loop_nodes_ = glued.nodes;
@@ -609,7 +611,7 @@ private:
     for(auto e : CGAL::make_range(edges(all))) {
       std::size_t& l = loop_of[all[e].patch];
       for(std::size_t k = 0; l == none && k < used.size(); ++k)
-        if(!used[k] && loop_arc_ends_[k] == std::make_pair(std::size_t(source(e, all)), std::size_t(target(e, all)))) {
+        if(!used[k] && loop_arc_ends_[k] == std::make_pair(std::uint32_t(source(e, all)), std::uint32_t(target(e, all)))) {
           l = k;
           used[k] = 1;
         }
@@ -643,8 +645,8 @@ private:
   const Cut_mesh* input_mesh_ = nullptr;   // when the steps read the input itself
   Cut_mesh own_copy_;
   std::vector<Reeb_graph_internal::Vertex_class> classes_;
+  std::vector<Reeb_graph_internal::Link_ends> link_ends_;   // until the sweep graph is made
   std::vector<Reeb_graph_internal::Critical_contour<Cut_mesh> > contours_;
-  std::vector<std::size_t> critical_;                 // the vertices that are not regular
   Reeb_graph_internal::Cut_mesh<Point_3> part_;       // the cut of the part the graph needs
   Reeb_graph_internal::Outside_patches outside_;      // the patches of the rest
   // The cut of the whole mesh, made on demand by `make_whole_cut_` (set by each computation).
@@ -659,9 +661,9 @@ private:
   std::size_t memory_limit_ = Reeb_graph_internal::available_memory();
   // The loop-saddle path's graph: its nodes, the arc of every input vertex, the ends of every
   // arc; and the completion of the all-saddle cut, pending after a computation by that path.
-  std::vector<std::size_t> loop_nodes_;   // input vertex of every node
+  std::vector<std::uint32_t> loop_nodes_;   // input vertex of every node
   std::vector<std::uint32_t> loop_arc_of_vertex_;
-  std::vector<std::pair<std::size_t, std::size_t> > loop_arc_ends_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t> > loop_arc_ends_;   // node numbers
   mutable std::function<void(Reeb_graph_builder&)> complete_all_saddles_;
   std::vector<std::size_t> saddles_by_value_;
 };

@@ -249,10 +249,10 @@ simplify_scalar_function(const TriangleMesh& tm, VertexScalarMap f, VertexValueM
     h[r] = g[id[r]];
     rank[id[r]] = std::uint32_t(r);
   }
-  g = {};
+  std::vector<double>().swap(g);   // frees it (`g = {}` would keep its capacity)
   const RF::Vertex_adjacency adj =
       Reeb_graph_internal::numbered_vertex_adjacency(tm, [&](auto v) { return rank[static_cast<std::size_t>(get(vim, v))]; }, n);
-  rank = {};
+  std::vector<std::uint32_t>().swap(rank);
   const RF::Sweep_order<decltype(less)> up{h, id, less, true}, down{h, id, less, false};
   Scalar_function_simplification result;
   std::vector<char> keep_min, keep_max;

@@ -59,6 +59,22 @@ void fill_reeb_graph_node(Node& node, std::size_t v, const InputVertex& input_ve
   node.on_border = c.on_border;
 }
 
+// Clears `rg` and makes room for `nodes` nodes. boost::adjacency_list has no reserve(); where
+// its vertices are a public std::vector (`m_vertices` of vecS graphs such as CGAL::Reeb_graph),
+// reserving it spares the copies of a growing vector and its unused half.
+template <class ReebGraph>
+auto clear_for_nodes(ReebGraph& rg, std::size_t nodes, int) -> decltype(rg.m_vertices.reserve(nodes), void())
+{
+  rg.clear();   // not swap(): boost's adjacency_list::swap copies both graphs
+  rg.m_vertices.reserve(nodes);
+}
+
+template <class ReebGraph>
+void clear_for_nodes(ReebGraph& rg, std::size_t, long) { rg.clear(); }
+
+template <class ReebGraph>
+void clear_for_nodes(ReebGraph& rg, std::size_t nodes) { clear_for_nodes(rg, nodes, 0); }
+
 template <class Traits, class Order, class InputVertex>
 class Reeb_graph_assembler
 {
@@ -187,7 +203,7 @@ private:
       for(std::size_t v : {e.lower, e.upper})
         if(!contracted_[v] && out.node_of_vertex[v] == none) { out.node_of_vertex[v] = 0; nodes.push_back(v); }
     std::sort(nodes.begin(), nodes.end(), [&](std::size_t a, std::size_t b) { return order_.less(a, b); });
-    rg.clear();
+    clear_for_nodes(rg, nodes.size());
     for(std::size_t v : nodes) {
       out.node_of_vertex[v] = add_vertex(rg);
       fill_reeb_graph_node(rg[out.node_of_vertex[v]], v, input_vertex_[v], classes_[v],

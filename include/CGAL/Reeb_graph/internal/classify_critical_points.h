@@ -28,9 +28,14 @@ struct Vertex_class
   // faces then form several fans).
   bool several_borders = false;
   int multiplicity = 0;
-  // One link vertex below v and one above (-1 when there is none), for the sweeps of the
-  // loop-saddle path: when v is not a saddle, all its link below (above) is one run.
-  std::uint32_t lower_neighbour = std::uint32_t(-1), upper_neighbour = std::uint32_t(-1);
+};
+
+// One link vertex below v and one above (-1 when there is none), for the sweeps of the
+// loop-saddle path: when v is not a saddle, all its link below (above) is one run. Kept apart
+// from the classes, which the builder keeps, since only the sweep graph reads them.
+struct Link_ends
+{
+  std::uint32_t lower = std::uint32_t(-1), upper = std::uint32_t(-1);
 };
 
 // What the walks around the vertices met: their halfedges (each one once when every vertex is
@@ -60,7 +65,7 @@ last_incoming_halfedge(typename boost::graph_traits<Mesh>::vertex_descriptor v, 
 // (the count does not depend on where the rotation starts). Adds what the walk met to `walks`.
 template <class Mesh, class Order>
 Vertex_class classify_vertex(typename boost::graph_traits<Mesh>::vertex_descriptor v,
-                             const Mesh& m, const Order& order, Vertex_walks& walks)
+                             const Mesh& m, const Order& order, Vertex_walks& walks, Link_ends& ends)
 {
   Vertex_class c;
   const auto h0 = halfedge(v, m);
@@ -73,7 +78,7 @@ Vertex_class classify_vertex(typename boost::graph_traits<Mesh>::vertex_descript
   do {
     const auto g = next(h, m), h_next = opposite(g, m);
     const bool next_lower = order.less(std::size_t(source(h_next, m)), iv);
-    (h_lower ? c.lower_neighbour : c.upper_neighbour) = std::uint32_t(source(h, m));
+    (h_lower ? ends.lower : ends.upper) = std::uint32_t(source(h, m));
     ++walks.halfedges;
     if(is_border(h, m)) {
       if(c.on_border) c.several_borders = walks.several_borders = true;
@@ -105,16 +110,18 @@ Vertex_class classify_vertex(typename boost::graph_traits<Mesh>::vertex_descript
 // only, and the walks' sums do not depend on the ranges, so the parallel version gives the
 // same result.
 template <class ConcurrencyTag, class Mesh, class Order>
-Vertex_walks classify_vertices(const Mesh& m, const Order& order, std::vector<Vertex_class>& classes)
+Vertex_walks classify_vertices(const Mesh& m, const Order& order, std::vector<Vertex_class>& classes,
+                               std::vector<Link_ends>& ends)
 {
   typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
   classes.resize(num_vertices(m));   // every entry is written below
+  ends.assign(num_vertices(m), Link_ends());
   std::atomic<std::size_t> halfedges(0);
   std::atomic<bool> non_triangle(false), several_borders(false);
   for_each_range<ConcurrencyTag>(classes.size(), [&](std::size_t begin, std::size_t end) {
     Vertex_walks walks;
     for(std::size_t i = begin; i != end; ++i)
-      classes[i] = classify_vertex(vertex_descriptor(typename Mesh::size_type(i)), m, order, walks);
+      classes[i] = classify_vertex(vertex_descriptor(typename Mesh::size_type(i)), m, order, walks, ends[i]);
     halfedges += walks.halfedges;
     if(walks.non_triangle) non_triangle = true;
     if(walks.several_borders) several_borders = true;

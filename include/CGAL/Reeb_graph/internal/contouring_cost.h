@@ -10,6 +10,7 @@
 #include <CGAL/Reeb_graph/Reeb_graph_types.h>
 #include <CGAL/Reeb_graph/internal/trace_critical_contours.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <fstream>
 #include <limits>
@@ -24,12 +25,16 @@
 namespace CGAL {
 namespace Reeb_graph_internal {
 
-// Measured in-process (medians of 5; real meshes with the height function of the tool): the
-// loop-saddle path costs about as much as the all-saddle path when the contours cross 0.2 to
-// 1 edge per vertex (lionstatue at 0.39: 1.2 times slower; igea at 0.17 and botijo at 0.42:
-// about as fast; stanford-bunny at 1.1: 1.7 times faster; the tori at 0.03: 5 times slower).
-// The choice switches at half a crossing per vertex.
-constexpr double loop_path_crossings_per_vertex = 0.5;
+// The cost model of the automatic choice, fitted to the benchmark's table of both paths (22
+// meshes, smooth and noisy height functions, 10k to 2.6M vertices):
+// - the all-saddle path costs about a n + b L (L: the crossings of all the critical contours);
+// - the loop-saddle path costs about c n + b L', where L' is the length of the contours it
+//   traces, and c - a is what the sort and the sweeps add per vertex;
+// so it is the cheaper one when b (L - L') > (c - a) n. Fitted: (c - a) / b = 0.05 crossing
+// per vertex. The loops of the graph need two traced saddles each, at most as many as the mesh
+// has independent cycles (2 - chi for one closed surface, 2g: a torus traces both its saddles,
+// the soccer ball of genus 31 all its 62), hence L' ~ L min(1, (2 - chi) / s).
+constexpr double loop_path_crossings_per_vertex = 0.05;
 // The saddles whose contours are traced to estimate the length of all of them.
 constexpr std::size_t sampled_saddles = 32;
 
@@ -49,8 +54,10 @@ bool loop_saddles_are_cheaper(const Mesh& m, const Order& order, const std::vect
                           m, order, contours);
     for(const auto& c : contours) crossings += c.crossed.size();
   }
-  const double estimated_length = double(crossings) / double(sampled) * double(saddles.size());
-  return estimated_length > loop_path_crossings_per_vertex * double(num_vertices(m));
+  const double all_length = double(crossings) / double(sampled) * double(saddles.size());
+  const double euler = double(num_vertices(m)) - double(num_edges(m)) + double(num_faces(m));
+  const double traced_share = (std::min)(1.0, (std::max)(0.0, 2.0 - euler) / double(saddles.size()));
+  return all_length * (1.0 - traced_share) > loop_path_crossings_per_vertex * double(num_vertices(m));
 }
 
 // The memory this process can still get: MemAvailable of /proc/meminfo on Linux, else the free

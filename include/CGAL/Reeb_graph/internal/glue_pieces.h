@@ -217,10 +217,10 @@ struct Glued_graph
   struct Arc
   {
     std::uint32_t lower, upper;        // node numbers
-    std::size_t smallest_vertex;       // input index; none for an arc without vertices
-    std::size_t first, last;           // its vertices: members[first, last), upward
+    std::uint32_t smallest_vertex;     // input index; no_node for an arc without vertices
+    std::uint32_t first, last;         // its vertices: members[first, last), upward
   };
-  std::vector<std::size_t> nodes;      // input vertex indices
+  std::vector<std::uint32_t> nodes;    // input vertex indices
   std::vector<Arc> arcs;
   std::vector<std::uint32_t> members;  // input vertex indices, arc by arc, each arc upward
 };
@@ -273,14 +273,14 @@ inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_a
   for_each_arc([&](std::uint32_t lo, std::uint32_t hi) {
     const std::uint32_t a = glued(lo);
     if(!is_node(a)) return;
-    Glued_graph::Arc arc{node_number[a], 0, none, out.members.size(), 0};
+    Glued_graph::Arc arc{node_number[a], 0, no_node, std::uint32_t(out.members.size()), 0};
     std::uint32_t x = glued(hi);
     for(; !is_node(x); x = up[x]) {
       out.members.push_back(by_rank[x]);
-      arc.smallest_vertex = std::min<std::size_t>(arc.smallest_vertex, by_rank[x]);
+      arc.smallest_vertex = (std::min)(arc.smallest_vertex, by_rank[x]);
     }
     arc.upper = node_number[x];
-    arc.last = out.members.size();
+    arc.last = std::uint32_t(out.members.size());
     out.arcs.push_back(arc);
   });
   std::stable_sort(out.arcs.begin(), out.arcs.end(), [](const Glued_graph::Arc& a, const Glued_graph::Arc& b) {
@@ -288,7 +288,7 @@ inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_a
   });
   arc_of_vertex.assign(n, no_node);
   for(std::uint32_t i = 0; i < out.arcs.size(); ++i)
-    for(std::size_t k = out.arcs[i].first; k != out.arcs[i].last; ++k) arc_of_vertex[out.members[k]] = i;
+    for(std::uint32_t k = out.arcs[i].first; k != out.arcs[i].last; ++k) arc_of_vertex[out.members[k]] = i;
   return out;
 }
 

@@ -91,12 +91,12 @@ struct Sweep_graph
 // one link vertex of each. A border vertex's link is a path, from the link vertex after the
 // border to the one before it; a closed link starts at a change of side.
 template <class Mesh, class Order>
-void saddle_sectors(typename boost::graph_traits<Mesh>::vertex_descriptor v, const Mesh& m,
+void saddle_sectors(typename boost::graph_traits<Mesh>::vertex_descriptor v, bool on_border, const Mesh& m,
                     const Order& order, std::vector<std::pair<std::size_t, bool> >& link,
                     std::vector<std::size_t>& sectors)
 {
   const std::size_t iv = v;
-  const auto last = last_incoming_halfedge(v, m);
+  const auto last = on_border ? last_incoming_halfedge(v, m) : halfedge(v, m);
   link.clear();   // (link vertex, whether it is below v)
   for(auto h : halfedges_around_target(last, m)) link.emplace_back(source(h, m), order.less(source(h, m), iv));
   const std::size_t k = link.size();
@@ -114,7 +114,7 @@ void saddle_sectors(typename boost::graph_traits<Mesh>::vertex_descriptor v, con
 // need), in rotation order.
 template <class Mesh, class Order>
 void make_sweep_graph(const Mesh& m, const Order& order, const std::vector<Vertex_class>& classes,
-                      const std::vector<std::uint32_t>& by_rank, const std::vector<std::uint32_t>& rank, Sweep_graph& g)
+                      const std::vector<Link_ends>& ends, const std::vector<std::uint32_t>& by_rank, const std::vector<std::uint32_t>& rank, Sweep_graph& g)
 {
   typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
   const std::size_t n = by_rank.size();
@@ -134,10 +134,10 @@ void make_sweep_graph(const Mesh& m, const Order& order, const std::vector<Verte
       continue;
     }
     if(c.type != Critical_point_type::saddle) {
-      g.links[r] = {rank_of(c.lower_neighbour), rank_of(c.upper_neighbour)};
+      g.links[r] = {rank_of(ends[v].lower), rank_of(ends[v].upper)};
       continue;
     }
-    saddle_sectors(vertex_descriptor(typename Mesh::size_type(v)), m, order, link, sectors);
+    saddle_sectors(vertex_descriptor(typename Mesh::size_type(v)), c.on_border, m, order, link, sectors);
     row.clear();
     for(std::size_t u : sectors) row.push_back(rank[u]);
     g.give_row(r, g.add_row(row));
