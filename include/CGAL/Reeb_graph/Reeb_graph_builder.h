@@ -528,6 +528,9 @@ private:
     for(std::uint32_t v : glued.nodes)
       Reeb_graph_internal::fill_reeb_graph_node(rg[add_vertex(rg)], v, input_vertex_[v], classes_[v],
                                                 typename Traits::FT(order.value(v)), point(v));
+    // The classes are not needed any more, unless the all-saddle cut is asked for, which makes
+    // them again: the arcs that come now are the peak of the path's memory.
+    std::vector<Reeb_graph_internal::Vertex_class>().swap(classes_);
     loop_nodes_ = glued.nodes;
     loop_arc_ends_.clear();
     for(std::size_t i = 0; i < glued.arcs.size(); ++i) {
@@ -577,6 +580,8 @@ private:
   {
     const Reeb_graph_step_times times = times_;
     const std::size_t traced = traced_saddles_;
+    classify_checking_mesh(*order_ptr);
+    std::vector<Reeb_graph_internal::Link_ends>().swap(link_ends_);
     Reeb_graph<TriangleMesh, Traits> all;
     Stopwatch lap;
     all_saddle_graph(order_ptr, all, lap);

@@ -85,20 +85,21 @@ struct Reeb_graph_node
 {
   /// the vertex type of the input mesh
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  // (The small members come together: a noisy function's graph has a node per 5 vertices.)
   /// the critical vertex of the input mesh
   vertex_descriptor vertex;
-  /// its index in the vertex index map of the input mesh (the file order for meshes read from a file)
-  std::size_t vertex_index = 0;
   /// minimum, saddle or maximum
   Critical_point_type type = Critical_point_type::regular;
+  /// whether the vertex lies on the border of the mesh
+  bool on_border = false;
+  /// 1 for extrema; for a saddle whose link has 2(k+1) sign changes, k (a monkey saddle has 2)
+  int multiplicity = 0;
+  /// its index in the vertex index map of the input mesh (the file order for meshes read from a file)
+  std::size_t vertex_index = 0;
   /// the function value at the vertex
   typename Traits::FT value;
   /// the position of the vertex
   typename Traits::Point_3 point;
-  /// 1 for extrema; for a saddle whose link has 2(k+1) sign changes, k (a monkey saddle has 2)
-  int multiplicity = 0;
-  /// whether the vertex lies on the border of the mesh
-  bool on_border = false;
 };
 
 /*!
