@@ -137,7 +137,7 @@ public:
     Order& order = *order_ptr;
     times_ = Reeb_graph_step_times();
     Stopwatch lap;
-    try { order.assign(input_vertex_, f); }
+    try { order.assign(Input_vertices{this}, f); }
     catch(const Reeb_graph_error&) {
       // The mesh's errors come first: any order of the vertices drives its check.
       classify_checking_mesh(Index_order());
@@ -188,9 +188,15 @@ public:
   const std::vector<std::size_t>& saddles_by_value() const { return saddles_by_value_; }
 
   /// The input vertex of index `i`.
-  input_vertex_descriptor input_vertex(std::size_t i) const { return input_vertex_[i]; }
+  input_vertex_descriptor input_vertex(std::size_t i) const
+  {
+    if constexpr(Reeb_graph_internal::Is_surface_mesh<TriangleMesh>::value) {
+      if(input_vertex_.empty()) return input_vertex_descriptor(typename TriangleMesh::size_type(i));
+    }
+    return input_vertex_[i];
+  }
   /// Number of input vertices.
-  std::size_t number_of_input_vertices() const { return input_vertex_.size(); }
+  std::size_t number_of_input_vertices() const { return input_vertices_; }
 
   /// The mesh of the last computation cut along its critical loops, with the face property
   /// `"f:patch"` (the patch of each face, before the merge of patches through saddles that are
@@ -262,11 +268,13 @@ private:
     auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
                                             get_const_property_map(vertex_point, tm));
     auto vim = get_initialized_vertex_index_map(tm, np);
-    index_input_vertices(tm, vim);
     constexpr bool internal_indices = Reeb_graph_internal::Is_surface_mesh<TriangleMesh>::value &&
         parameters::is_default_parameter<NamedParameters, internal_np::vertex_index_t>::value;
     if constexpr(internal_indices) {
       if(!tm.has_garbage()) {
+        // Index i is the input's vertex i: no table of the input vertices.
+        input_vertex_.clear();
+        input_vertices_ = num_vertices(tm);
         if constexpr(std::is_same<TriangleMesh, Cut_mesh>::value &&
                      parameters::is_default_parameter<NamedParameters, internal_np::vertex_point_t>::value)
           input_mesh_ = &tm;
@@ -275,6 +283,7 @@ private:
         return;
       }
     }
+    index_input_vertices(tm, vim);
     if(!is_triangle_mesh(tm)) throw_not_triangle_mesh();
     copy_faces(tm, vpm, vim);
   }
@@ -283,6 +292,7 @@ private:
   void index_input_vertices(const TriangleMesh& tm, VertexIndexMap vim)
   {
     const std::size_t n = num_vertices(tm);
+    input_vertices_ = n;
     input_vertex_.assign(n, input_vertex_descriptor());
     std::vector<bool> hit(n, false);
     std::size_t hits = 0;
@@ -432,8 +442,8 @@ private:
     lap(times_.cut);
     const std::size_t patches = Reeb_graph_internal::label_patches(base(), part_, outside_);
     lap(times_.patches);
-    assembly_ = Reeb_graph_internal::Reeb_graph_assembler<Traits, Order, input_vertex_descriptor>(
-        part_, patches, order, classes_, contours_, input_vertex_, traits_)(rg);
+    assembly_ = Reeb_graph_internal::Reeb_graph_assembler<Traits, Order, Input_vertices>(
+        part_, patches, order, classes_, contours_, Input_vertices{this}, traits_)(rg);
     lap(times_.assemble);
     make_whole_cut_ = [order_ptr](const Reeb_graph_builder& b) {
       // The cut of the whole mesh comes on top of that of the part: what is left now must hold it.
@@ -450,8 +460,7 @@ private:
   template <class Order, class ReebGraph>
   void loop_saddle_graph(const Order& order, ReebGraph& rg, Stopwatch& lap)
   {
-    const Reeb_graph_internal::Glued_graph glued = glued_contour_trees(order, lap);
-    build_loop_saddle_graph(glued, order, rg);
+    build_loop_saddle_graph(glued_contour_trees(order, lap), order, rg);
     lap(times_.assemble);
   }
 
@@ -516,31 +525,47 @@ private:
     std::vector<char> is_traced(classes_.size(), 0);
     for(std::size_t s : traced) is_traced[s] = 1;
     Reeb_graph_internal::Cut_graph_maker<Point_3>(base(), part_, is_traced, rank)(contours_, g);
+    keep_contour_points_only();
     lap(times_.patches);
+  }
+
+  // The contours' accessors read only their points and crossings: once the sweep graph has the
+  // cut, the rest of the cut part is freed (the all-saddle cut makes its own).
+  void keep_contour_points_only()
+  {
+    Reeb_graph_internal::Cut_mesh<Point_3> points;
+    points.contour_crossings = std::move(part_.contour_crossings);
+    points.contour_vertices.resize(part_.contour_vertices.size());
+    for(std::size_t i = 0; i < part_.contour_vertices.size(); ++i)
+      for(auto x : part_.contour_vertices[i]) points.contour_vertices[i].push_back(points.mesh.add_vertex(part_.mesh.point(x)));
+    part_ = std::move(points);
   }
 
   // The nodes and arcs of the glued graph into `rg`; each arc is embedded through its lower
   // node, the centroids of up to four groups of its vertices, and its upper node.
   template <class Order, class ReebGraph>
-  void build_loop_saddle_graph(const Reeb_graph_internal::Glued_graph& glued, const Order& order, ReebGraph& rg)
+  void build_loop_saddle_graph(Reeb_graph_internal::Glued_graph&& glued, const Order& order, ReebGraph& rg)
   {
     Reeb_graph_internal::clear_for_nodes(rg, glued.nodes.size());
     for(std::uint32_t v : glued.nodes)
-      Reeb_graph_internal::fill_reeb_graph_node(rg[add_vertex(rg)], v, input_vertex_[v], classes_[v],
+      Reeb_graph_internal::fill_reeb_graph_node(rg[add_vertex(rg)], v, input_vertex(v), classes_[v],
                                                 typename Traits::FT(order.value(v)), point(v));
     // The classes are not needed any more, unless the all-saddle cut is asked for, which makes
     // them again: the arcs that come now are the peak of the path's memory.
     std::vector<Reeb_graph_internal::Vertex_class>().swap(classes_);
-    loop_nodes_ = glued.nodes;
-    loop_arc_ends_.clear();
     for(std::size_t i = 0; i < glued.arcs.size(); ++i) {
       const auto& a = glued.arcs[i];
       const auto e = add_edge(a.lower, a.upper, rg).first;
       rg[e].patch = i;
       rg[e].embedding = arc_embedding(glued.nodes[a.lower], glued.nodes[a.upper],
                                       glued.members.data() + a.first, glued.members.data() + a.last);
-      loop_arc_ends_.emplace_back(a.lower, a.upper);
     }
+    // What the all-saddle cut compares with, kept once the arcs (the peak) are made.
+    std::vector<std::uint32_t>().swap(glued.members);
+    loop_arc_ends_.clear();
+    loop_arc_ends_.reserve(glued.arcs.size());
+    for(const auto& a : glued.arcs) loop_arc_ends_.emplace_back(a.lower, a.upper);
+    loop_nodes_ = std::move(glued.nodes);
   }
 
   const Point_3& point(std::size_t v) const { return base().point(vertex_descriptor(typename Cut_mesh::size_type(v))); }
@@ -646,7 +671,16 @@ private:
   }
 
   Traits traits_;
+  // The input vertex of every index, empty when index i is the input's vertex i.
   std::vector<input_vertex_descriptor> input_vertex_;
+  std::size_t input_vertices_ = 0;
+  // The input vertices as an array, for the order and the assembly.
+  struct Input_vertices
+  {
+    const Reeb_graph_builder* builder;
+    std::size_t size() const { return builder->number_of_input_vertices(); }
+    input_vertex_descriptor operator[](std::size_t i) const { return builder->input_vertex(i); }
+  };
   const Cut_mesh* input_mesh_ = nullptr;   // when the steps read the input itself
   Cut_mesh own_copy_;
   std::vector<Reeb_graph_internal::Vertex_class> classes_;

@@ -75,7 +75,7 @@ void clear_for_nodes(ReebGraph& rg, std::size_t, long) { rg.clear(); }
 template <class ReebGraph>
 void clear_for_nodes(ReebGraph& rg, std::size_t nodes) { clear_for_nodes(rg, nodes, 0); }
 
-template <class Traits, class Order, class InputVertex>
+template <class Traits, class Order, class InputVertices>
 class Reeb_graph_assembler
 {
   typedef typename Traits::Point_3 Point_3;
@@ -88,7 +88,7 @@ public:
   Reeb_graph_assembler(const Cut& cut, std::size_t patches, const Order& order,
                        const std::vector<Vertex_class>& classes,
                        const std::vector<Critical_contour<Mesh> >& contours,
-                       const std::vector<InputVertex>& input_vertex, const Traits& traits)
+                       const InputVertices& input_vertex, const Traits& traits)
     : cut_(cut), order_(order), classes_(classes), contours_(contours),
       input_vertex_(input_vertex), traits_(traits), ends_(patches)
   {
@@ -266,7 +266,7 @@ private:
   const Order& order_;
   const std::vector<Vertex_class>& classes_;
   const std::vector<Critical_contour<Mesh> >& contours_;
-  const std::vector<InputVertex>& input_vertex_;
+  const InputVertices input_vertex_;   // by index, like an array
   const Traits& traits_;
   typename Mesh::template Property_map<typename Mesh::Face_index, std::size_t> patch_;
   std::vector<Patch_ends> ends_;
