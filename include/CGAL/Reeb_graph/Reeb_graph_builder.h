@@ -144,7 +144,9 @@ public:
       throw;
     }
     lap(times_.order);
-    classify_checking_mesh(order);
+    // The link ends, for the sweep graph of the loop-saddle path, unless that path is excluded.
+    std::vector<Reeb_graph_internal::Link_ends> link_ends;
+    classify_checking_mesh(order, contouring_ == Reeb_graph_contouring::all_saddles ? nullptr : &link_ends);
     collect_saddles();
     lap(times_.classify);
     make_whole_cut_ = nullptr;
@@ -154,11 +156,11 @@ public:
       used_ = Reeb_graph_internal::loop_saddles_are_cheaper(base(), order, saddles_by_value_)
               ? Reeb_graph_contouring::loop_saddles : Reeb_graph_contouring::all_saddles;
     if(used_ == Reeb_graph_contouring::all_saddles) {
-      std::vector<Reeb_graph_internal::Link_ends>().swap(link_ends_);
+      std::vector<Reeb_graph_internal::Link_ends>().swap(link_ends);   // frees it
       all_saddle_graph(order_ptr, rg, lap);
       return;
     }
-    loop_saddle_graph(order, rg, lap);
+    loop_saddle_graph(order, std::move(link_ends), rg, lap);
     complete_all_saddles_ = [order_ptr](Reeb_graph_builder& b) { b.make_all_saddle_cut(order_ptr); };
   }
 
@@ -337,9 +339,9 @@ private:
   // The classification's walk around every vertex is also the check that the mesh is manifold
   // and that its faces are triangles.
   template <class Order>
-  void classify_checking_mesh(const Order& order)
+  void classify_checking_mesh(const Order& order, std::vector<Reeb_graph_internal::Link_ends>* link_ends = nullptr)
   {
-    check_mesh(Reeb_graph_internal::classify_vertices<ConcurrencyTag>(base(), order, classes_, link_ends_));
+    check_mesh(Reeb_graph_internal::classify_vertices<ConcurrencyTag>(base(), order, classes_, link_ends));
   }
 
   // A vertex whose faces form several fans around it has no single link to classify: the
@@ -458,14 +460,16 @@ private:
   // surface, merge its join and split trees into contour trees and glue them. What the graph
   // does not need is freed before the graph is made.
   template <class Order, class ReebGraph>
-  void loop_saddle_graph(const Order& order, ReebGraph& rg, Stopwatch& lap)
+  void loop_saddle_graph(const Order& order, std::vector<Reeb_graph_internal::Link_ends>&& link_ends, ReebGraph& rg,
+                         Stopwatch& lap)
   {
-    build_loop_saddle_graph(glued_contour_trees(order, lap), order, rg);
+    build_loop_saddle_graph(glued_contour_trees(order, std::move(link_ends), lap), order, rg);
     lap(times_.assemble);
   }
 
   template <class Order>
-  Reeb_graph_internal::Glued_graph glued_contour_trees(const Order& order, Stopwatch& lap)
+  Reeb_graph_internal::Glued_graph glued_contour_trees(const Order& order,
+                                                       std::vector<Reeb_graph_internal::Link_ends> link_ends, Stopwatch& lap)
   {
     namespace RGI = Reeb_graph_internal;
     const std::vector<std::uint32_t> by_rank = RGI::vertices_in_order(order);
@@ -477,8 +481,8 @@ private:
               [&rank](std::size_t a, std::size_t b) { return rank[a] < rank[b]; });
     lap(times_.sort);
     RGI::Sweep_graph g;
-    RGI::make_sweep_graph(base(), order, classes_, link_ends_, by_rank, rank, g);
-    std::vector<Reeb_graph_internal::Link_ends>().swap(link_ends_);   // frees it
+    RGI::make_sweep_graph(base(), order, classes_, link_ends, by_rank, rank, g);
+    std::vector<RGI::Link_ends>().swap(link_ends);   // frees it
     std::vector<RGI::Saddle_sweep> at_saddle(saddles_by_value_.size());
     RGI::Sweep_sets sets;
     RGI::Merge_tree join, split;
@@ -525,20 +529,10 @@ private:
     std::vector<char> is_traced(classes_.size(), 0);
     for(std::size_t s : traced) is_traced[s] = 1;
     Reeb_graph_internal::Cut_graph_maker<Point_3>(base(), part_, is_traced, rank)(contours_, g);
-    keep_contour_points_only();
+    // The sweep graph has the cut now: only the contours' points stay (the all-saddle cut makes
+    // its own part).
+    Reeb_graph_internal::keep_contour_points_only(part_);
     lap(times_.patches);
-  }
-
-  // The contours' accessors read only their points and crossings: once the sweep graph has the
-  // cut, the rest of the cut part is freed (the all-saddle cut makes its own).
-  void keep_contour_points_only()
-  {
-    Reeb_graph_internal::Cut_mesh<Point_3> points;
-    points.contour_crossings = std::move(part_.contour_crossings);
-    points.contour_vertices.resize(part_.contour_vertices.size());
-    for(std::size_t i = 0; i < part_.contour_vertices.size(); ++i)
-      for(auto x : part_.contour_vertices[i]) points.contour_vertices[i].push_back(points.mesh.add_vertex(part_.mesh.point(x)));
-    part_ = std::move(points);
   }
 
   // The nodes and arcs of the glued graph into `rg`; each arc is embedded through its lower
@@ -606,7 +600,6 @@ private:
     const Reeb_graph_step_times times = times_;
     const std::size_t traced = traced_saddles_;
     classify_checking_mesh(*order_ptr);
-    std::vector<Reeb_graph_internal::Link_ends>().swap(link_ends_);
     Reeb_graph<TriangleMesh, Traits> all;
     Stopwatch lap;
     all_saddle_graph(order_ptr, all, lap);
@@ -684,7 +677,6 @@ private:
   const Cut_mesh* input_mesh_ = nullptr;   // when the steps read the input itself
   Cut_mesh own_copy_;
   std::vector<Reeb_graph_internal::Vertex_class> classes_;
-  std::vector<Reeb_graph_internal::Link_ends> link_ends_;   // until the sweep graph is made
   std::vector<Reeb_graph_internal::Critical_contour<Cut_mesh> > contours_;
   Reeb_graph_internal::Cut_mesh<Point_3> part_;       // the cut of the part the graph needs
   Reeb_graph_internal::Outside_patches outside_;      // the patches of the rest

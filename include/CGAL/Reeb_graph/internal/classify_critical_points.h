@@ -106,22 +106,25 @@ Vertex_class classify_vertex(typename boost::graph_traits<Mesh>::vertex_descript
   return c;
 }
 
-// Classification of all vertices, indexed by vertex index; each vertex depends on its star
-// only, and the walks' sums do not depend on the ranges, so the parallel version gives the
-// same result.
+// Classification of all vertices, indexed by vertex index, and their link ends when `ends` is
+// given; each vertex depends on its star only, and the walks' sums do not depend on the
+// ranges, so the parallel version gives the same result.
 template <class ConcurrencyTag, class Mesh, class Order>
 Vertex_walks classify_vertices(const Mesh& m, const Order& order, std::vector<Vertex_class>& classes,
-                               std::vector<Link_ends>& ends)
+                               std::vector<Link_ends>* ends = nullptr)
 {
   typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
   classes.resize(num_vertices(m));   // every entry is written below
-  ends.assign(num_vertices(m), Link_ends());
+  if(ends) ends->resize(num_vertices(m));
   std::atomic<std::size_t> halfedges(0);
   std::atomic<bool> non_triangle(false), several_borders(false);
   for_each_range<ConcurrencyTag>(classes.size(), [&](std::size_t begin, std::size_t end) {
     Vertex_walks walks;
-    for(std::size_t i = begin; i != end; ++i)
-      classes[i] = classify_vertex(vertex_descriptor(typename Mesh::size_type(i)), m, order, walks, ends[i]);
+    for(std::size_t i = begin; i != end; ++i) {
+      Link_ends e;
+      classes[i] = classify_vertex(vertex_descriptor(typename Mesh::size_type(i)), m, order, walks, e);
+      if(ends) (*ends)[i] = e;
+    }
     halfedges += walks.halfedges;
     if(walks.non_triangle) non_triangle = true;
     if(walks.several_borders) several_borders = true;

@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -67,6 +68,20 @@ struct Cut_mesh
     return is_part ? part_vertices.members()[i] : i;
   }
 };
+
+// Keeps of `cut` only what its contours' accessors read: the crossing points (as isolated
+// vertices) and the crossings. For a cut whose graph has been made; a later cut starts anew.
+template <class Point_3>
+void keep_contour_points_only(Cut_mesh<Point_3>& cut)
+{
+  Cut_mesh<Point_3> points;
+  points.contour_crossings = std::move(cut.contour_crossings);
+  points.contour_vertices.resize(cut.contour_vertices.size());
+  for(std::size_t i = 0; i < cut.contour_vertices.size(); ++i)
+    for(auto x : cut.contour_vertices[i])
+      points.contour_vertices[i].push_back(points.mesh.add_vertex(cut.mesh.point(x)));
+  cut = std::move(points);
+}
 
 template <class Traits, class Order>
 class Contour_cutter

@@ -114,7 +114,8 @@ void saddle_sectors(typename boost::graph_traits<Mesh>::vertex_descriptor v, boo
 // need), in rotation order.
 template <class Mesh, class Order>
 void make_sweep_graph(const Mesh& m, const Order& order, const std::vector<Vertex_class>& classes,
-                      const std::vector<Link_ends>& ends, const std::vector<std::uint32_t>& by_rank, const std::vector<std::uint32_t>& rank, Sweep_graph& g)
+                      const std::vector<Link_ends>& ends, const std::vector<std::uint32_t>& by_rank,
+                      const std::vector<std::uint32_t>& rank, Sweep_graph& g)
 {
   typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
   const std::size_t n = by_rank.size();
