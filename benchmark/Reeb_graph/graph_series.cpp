@@ -84,9 +84,12 @@ void run_mesh(Context& ctx, Vtk_runs& vtk, std::vector<Graph_case>& cases, const
     const Contour_estimate est = estimate_contours(mesh, values, max_L);
     c.predicted_L = est.L; c.predicted_capped = est.capped;
 
+    Graph_runs ours;
+    std::vector<Graph_job> jobs{ours_job(c, ours)};
+    if(in_paths_section(c)) add_path_jobs(c, max_L, jobs);
+    run_graph_jobs(ctx, c, mesh, f, repeats, jobs);
     Graph_signature signature;
-    run_ours(ctx, mesh, f, repeats, c, signature);
-    if(in_paths_section(c)) run_paths(ctx, mesh, f, repeats, max_L, c);
+    take_ours(ours, c, signature);
     if(!opt.only_paths()) {
       if(spec.saddle_ratio > 0) run_pruned(ctx, mesh, f, repeats, c);
 #ifdef CGAL_LINKED_WITH_TBB

@@ -109,15 +109,15 @@ bool in_paths_section(const Graph_case& c)
   return (c.series == "torus" || c.series == "loop" || c.series == "real") && c.n >= 10000;
 }
 
-void run_paths(Context& ctx, const Mesh& mesh, Scalar_map f, int repeats, std::size_t max_L, Graph_case& c)
+void add_path_jobs(Graph_case& c, std::size_t max_L, std::vector<Graph_job>& jobs)
 {
   if(c.predicted_capped) {
     c.all_saddles.status = "skipped";
     c.all_saddles.message = "L > " + fmt_n(max_L) + " predicted";
   } else {
-    c.all_saddles = run_graph_job(ctx, c, mesh, f, repeats, "all-saddles", CGAL::Reeb_graph_contouring::all_saddles, false);
+    jobs.push_back({"all-saddles", CGAL::Reeb_graph_contouring::all_saddles, false, &c.all_saddles});
   }
-  c.loop_saddles = run_graph_job(ctx, c, mesh, f, repeats, "loop-saddles", CGAL::Reeb_graph_contouring::loop_saddles, false);
+  jobs.push_back({"loop-saddles", CGAL::Reeb_graph_contouring::loop_saddles, false, &c.loop_saddles});
 }
 
 void write_paths_targets(std::ostream& out, const std::vector<Graph_case>& rs)
@@ -152,7 +152,8 @@ void write_paths_section(std::ostream& out, const std::vector<Graph_case>& rs)
          "predicted length L of all the critical contours exceeds the budget); *loop-saddle* settles the saddles "
          "that the join and split sweeps explain, traces and cuts only the others, and takes the rest from the "
          "contour trees of the pieces. *automatic* = *ours* of the tables above (`compute_reeb_graph`'s default: "
-         "the path it took, its time and memory). Medians of forked repeats, wall-clock milliseconds; memory = peak "
+         "the path it took, its time and memory). Medians of forked repeats, interleaved (automatic, all-saddle, "
+         "loop-saddle, then again), wall-clock milliseconds; memory = peak "
          "above the loaded mesh per vertex. *traced / settled*: saddles the loop-saddle path traced / settled "
          "without tracing. *loop steps*: classify · sort · sweeps · trace · cut · contour trees of the loop-saddle "
          "path. *graphs*: the two paths' nodes and arcs (input vertex ids) compared. *chosen / faster*: automatic "

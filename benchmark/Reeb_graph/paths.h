@@ -12,6 +12,7 @@
 #define REEB_GRAPH_BENCHMARK_PATHS_H
 
 #include "graph_series.h"
+#include "scaling.h"
 #include "harness/meshes.h"
 
 #include <cstddef>
@@ -23,8 +24,9 @@ namespace bench {
 // The cases of the section.
 bool in_paths_section(const Graph_case& c);
 
-// Fills c.all_saddles and c.loop_saddles; max_L is the budget of the predicted length.
-void run_paths(Context& ctx, const Mesh& mesh, Scalar_map f, int repeats, std::size_t max_L, Graph_case& c);
+// Adds the jobs of the two forced paths, into c.all_saddles and c.loop_saddles (the all-saddle one
+// marked skipped when its predicted length exceeds the budget max_L).
+void add_path_jobs(Graph_case& c, std::size_t max_L, std::vector<Graph_job>& jobs);
 
 // The targets rows: the automatic choice within 1.1x of the faster path, memory at 1M.
 void write_paths_targets(std::ostream& out, const std::vector<Graph_case>& rs);

@@ -152,44 +152,58 @@ void write_series_table(std::ostream& out, const std::vector<Graph_case>& rs, co
 
 } // namespace
 
-Graph_runs run_graph_job(Context& ctx, const Case_id& id, const Mesh& mesh, Scalar_map f, int repeats,
-                         const std::string& method, CGAL::Reeb_graph_contouring contouring, bool whole_cut_size)
+namespace {
+
+// One more run of `job`: a raw.csv line, its samples, and its info from its first run.
+void run_graph_job_once(Context& ctx, const Case_id& id, const Mesh& mesh, Scalar_map f, Graph_job& job,
+                        std::map<std::string, std::vector<double> >& samples)
 {
-  const Options& opt = ctx.opt;
-  Graph_runs g;
-  std::map<std::string, std::vector<double> > samples;
-  g.status = "ok";
-  for(int r = 0; r < repeats; ++r) {
-    Child_result res = run_in_child([&](Kv& kv) { job_ours(mesh, f, r == 0, kv, whole_cut_size, contouring); },
-                                    opt.ours_budget, opt.mem_limit_gb);
-    std::string extra = "cpu=" + res.str("cpu");
-    for(const char* k : {"loops", "saddle_nodes", "cut_faces", "page_faults", "path", "saddles", "traced_saddles", "sort",
-                         "sweeps", "contour_tree"})
-      extra += std::string(" ") + k + "=" + res.str(k);
-    ctx.raw.row(id, method, r, res, extra);
-    if(res.status != "ok") { g.status = res.status; g.message = res.message; break; }
-    for(const char* k : {"setup", "order", "classify", "trace", "cut", "patches", "assemble", "sort", "sweeps",
-                         "contour_tree", "seconds", "cpu", "peak_kb"})
-      samples[k].push_back(res.num(k));
-    if(r == 0) {
-      for(const char* k : {"nodes", "arcs", "contours", "L", "cut_vertices", "cut_faces", "loops", "saddle_nodes", "path",
-                           "saddles", "traced_saddles"})
-        g.info[k] = res.str(k);
-      g.signature.nodes = res.str("sig_nodes"); g.signature.arcs = res.str("sig_arcs");
-    }
-    ++g.runs;
-    if(enough_runs(res.num("seconds"), g.runs)) break;
+  Graph_runs& g = *job.result;
+  const int r = g.runs;
+  Child_result res = run_in_child([&](Kv& kv) { job_ours(mesh, f, r == 0, kv, job.whole_cut_size, job.contouring); },
+                                  ctx.opt.ours_budget, ctx.opt.mem_limit_gb);
+  std::string extra = "cpu=" + res.str("cpu");
+  for(const char* k : {"loops", "saddle_nodes", "cut_faces", "page_faults", "path", "saddles", "traced_saddles", "sort",
+                       "sweeps", "contour_tree"})
+    extra += std::string(" ") + k + "=" + res.str(k);
+  ctx.raw.row(id, job.method, r, res, extra);
+  if(res.status != "ok") { g.status = res.status; g.message = res.message; return; }
+  for(const char* k : {"setup", "order", "classify", "trace", "cut", "patches", "assemble", "sort", "sweeps",
+                       "contour_tree", "seconds", "cpu", "peak_kb"})
+    samples[k].push_back(res.num(k));
+  if(r == 0) {
+    for(const char* k : {"nodes", "arcs", "contours", "L", "cut_vertices", "cut_faces", "loops", "saddle_nodes", "path",
+                         "saddles", "traced_saddles"})
+      g.info[k] = res.str(k);
+    g.signature.nodes = res.str("sig_nodes"); g.signature.arcs = res.str("sig_arcs");
   }
-  for(auto& kvp : samples) g.median[kvp.first] = median(kvp.second);
-  return g;
+  ++g.runs;
+  job.finished = enough_runs(res.num("seconds"), g.runs);
 }
 
-void run_ours(Context& ctx, const Mesh& mesh, Scalar_map f, int repeats, Graph_case& c, Graph_signature& signature)
+} // namespace
+
+void run_graph_jobs(Context& ctx, const Case_id& id, const Mesh& mesh, Scalar_map f, int repeats,
+                    std::vector<Graph_job>& jobs)
+{
+  std::vector<std::map<std::string, std::vector<double> > > samples(jobs.size());
+  for(Graph_job& job : jobs) job.result->status = "ok";
+  for(int r = 0; r < repeats; ++r)
+    for(std::size_t j = 0; j < jobs.size(); ++j)
+      if(!jobs[j].finished && jobs[j].result->status == "ok") run_graph_job_once(ctx, id, mesh, f, jobs[j], samples[j]);
+  for(std::size_t j = 0; j < jobs.size(); ++j)
+    for(auto& kvp : samples[j]) jobs[j].result->median[kvp.first] = median(kvp.second);
+}
+
+Graph_job ours_job(const Graph_case& c, Graph_runs& result)
 {
   // The cut along all the critical contours is as big as their length: its size is reported
   // only where their predicted length is within the budget.
-  const Graph_runs g = run_graph_job(ctx, c, mesh, f, repeats, "ours", CGAL::Reeb_graph_contouring::automatic,
-                                     !c.predicted_capped);
+  return {"ours", CGAL::Reeb_graph_contouring::automatic, !c.predicted_capped, &result};
+}
+
+void take_ours(const Graph_runs& g, Graph_case& c, Graph_signature& signature)
+{
   c.ours_status = g.status; c.ours_message = g.message; c.ours_runs = g.runs;
   c.ours = g.median; c.ours_info = g.info;
   signature = g.signature;

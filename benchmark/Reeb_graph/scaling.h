@@ -19,14 +19,27 @@
 
 namespace bench {
 
-// job_ours with `contouring` on f, `repeats` times (fewer when long), each run a raw.csv line
-// of `method`.
-Graph_runs run_graph_job(Context& ctx, const Case_id& id, const Mesh& mesh, Scalar_map f, int repeats,
-                         const std::string& method, CGAL::Reeb_graph_contouring contouring, bool whole_cut_size);
+// One configuration of our graph on a case: job_ours with `contouring`, its runs (each a raw.csv
+// line of `method`) going into `result`.
+struct Graph_job
+{
+  std::string method;
+  CGAL::Reeb_graph_contouring contouring;
+  bool whole_cut_size;
+  Graph_runs* result;
+  bool finished = false;   // fewer runs when long
+};
 
-// Our graph as compute_reeb_graph makes it (the automatic path). Fills c.ours*, and
-// `signature` from the first run.
-void run_ours(Context& ctx, const Mesh& mesh, Scalar_map f, int repeats, Graph_case& c, Graph_signature& signature);
+// Runs every job `repeats` times (fewer when long), interleaved: run r of each job comes before
+// run r + 1 of any, so that the machine drifting during a case reaches the jobs alike, and the
+// jobs compared with each other (the two paths and the automatic choice) are compared fairly.
+void run_graph_jobs(Context& ctx, const Case_id& id, const Mesh& mesh, Scalar_map f, int repeats,
+                    std::vector<Graph_job>& jobs);
+
+// Our graph as compute_reeb_graph makes it (the automatic path), into `result`; `take_ours`
+// then fills c.ours*, and `signature` from the first run.
+Graph_job ours_job(const Graph_case& c, Graph_runs& result);
+void take_ours(const Graph_runs& result, Graph_case& c, Graph_signature& signature);
 
 // The rows of the targets table on our graph (linear, fast, memory, noisy f).
 void write_scaling_targets(std::ostream& out, const std::vector<Graph_case>& rs);
