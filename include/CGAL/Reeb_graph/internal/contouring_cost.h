@@ -41,23 +41,31 @@ constexpr std::size_t sampled_saddles = 32;
 // Whether the loop-saddle path is expected to be faster than the all-saddle one on this function:
 // the total length of the critical contours is estimated from an even sample of the saddles
 // (in vertex order, which is unrelated to their values), each traced as the all-saddle path would.
+// The sampling stops once the crossings met so far decide it whatever the rest would add: on a
+// noisy function one contour around the shape does, and it is the expensive case.
 template <class Mesh, class Order>
 bool loop_saddles_are_cheaper(const Mesh& m, const Order& order, const std::vector<std::size_t>& saddles)
 {
   if(saddles.empty()) return false;
   const std::size_t step = (saddles.size() + sampled_saddles - 1) / sampled_saddles;
-  std::size_t sampled = 0, crossings = 0;
+  const std::size_t samples = (saddles.size() + step - 1) / step;
+  const double euler = double(num_vertices(m)) - double(num_edges(m)) + double(num_faces(m));
+  const double traced_share = (std::min)(1.0, (std::max)(0.0, 2.0 - euler) / double(saddles.size()));
+  if(traced_share >= 1.0) return false;   // it would trace every saddle too
+  // The estimated length that the loop-saddle path saves, from the crossings of the sample.
+  auto saved_length = [&](std::size_t crossings) {
+    return double(crossings) / double(samples) * double(saddles.size()) * (1.0 - traced_share);
+  };
+  const double threshold = loop_path_crossings_per_vertex * double(num_vertices(m));
+  std::size_t crossings = 0;
   std::vector<Critical_contour<Mesh> > contours;
-  for(std::size_t i = 0; i < saddles.size(); i += step, ++sampled) {
+  for(std::size_t i = 0; i < saddles.size() && !(saved_length(crossings) > threshold); i += step) {
     contours.clear();
     trace_saddle_contours(typename boost::graph_traits<Mesh>::vertex_descriptor(typename Mesh::size_type(saddles[i])),
                           m, order, contours);
     for(const auto& c : contours) crossings += c.crossed.size();
   }
-  const double all_length = double(crossings) / double(sampled) * double(saddles.size());
-  const double euler = double(num_vertices(m)) - double(num_edges(m)) + double(num_faces(m));
-  const double traced_share = (std::min)(1.0, (std::max)(0.0, 2.0 - euler) / double(saddles.size()));
-  return all_length * (1.0 - traced_share) > loop_path_crossings_per_vertex * double(num_vertices(m));
+  return saved_length(crossings) > threshold;
 }
 
 // The memory this process can still get: MemAvailable of /proc/meminfo on Linux, else the free
