@@ -30,6 +30,7 @@ struct Graph_runs
   int runs = 0;
   std::map<std::string, double> median;      // setup, the steps, seconds, cpu, peak_kb
   std::map<std::string, std::string> info;   // of the first run: path, saddles, traced_saddles, nodes, arcs, L, ...
+  std::vector<double> run_seconds;            // of every run, in order
   Graph_signature signature;                 // of the first run
   double at(const char* k) const { auto it = median.find(k); return it == median.end() ? std::nan("") : it->second; }
   std::string get(const char* k) const { auto it = info.find(k); return it == info.end() ? std::string() : it->second; }
@@ -41,6 +42,7 @@ struct Graph_case : Case_id
   std::string ours_status = "not run", ours_message;
   int ours_runs = 0;
   std::map<std::string, double> ours;        // medians: setup, order, ..., seconds, peak_kb
+  std::vector<double> ours_run_seconds;      // of every run, in order
   std::map<std::string, std::string> ours_info; // nodes, arcs, contours, L, cut_vertices, loops
   std::size_t predicted_L = 0;
   bool predicted_capped = false;

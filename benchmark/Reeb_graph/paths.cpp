@@ -5,6 +5,7 @@
 
 #include "harness/format.h"
 #include "harness/graph_job.h"
+#include "harness/measurement.h"
 #include "scaling.h"
 
 #include <algorithm>
@@ -65,24 +66,47 @@ std::string short_path(const std::string& path)
   return path == "all_saddles" ? "all" : path == "loop_saddles" ? "loop" : path;
 }
 
-void write_choice_target(std::ostream& out, const std::vector<Graph_case>& rs)
+// The automatic run against the run of the faster forced path (by medians) in the same round,
+// the median over the rounds: paired, so that what the machine does between rounds cancels.
+double paired_choice_ratio(const Graph_case& c)
 {
-  double worst = 0, worst_cpu = 0;
-  std::string where, where_cpu;
+  const Graph_runs& faster = seconds_of(c.all_saddles) < seconds_of(c.loop_saddles) ? c.all_saddles : c.loop_saddles;
+  std::vector<double> ratios;
+  for(std::size_t r = 0; r < c.ours_run_seconds.size() && r < faster.run_seconds.size(); ++r)
+    ratios.push_back(c.ours_run_seconds[r] / faster.run_seconds[r]);
+  return ratios.empty() ? std::nan("") : median(ratios);
+}
+
+// The worst ratio over the cases of the section, where, and how many are above 1.1.
+struct Worst_ratio
+{
+  double worst = 0;
+  std::string where;
   std::size_t compared = 0, above = 0;
-  for(const Graph_case& c : rs) {
-    if(!in_paths_section(c)) continue;
-    const double r = chosen_seconds(c) / faster_seconds(c), rc = chosen_cpu(c) / faster_cpu(c);
-    if(std::isnan(r)) continue;
+  void add(double r, const Graph_case& c)
+  {
+    if(std::isnan(r)) return;
     ++compared;
     above += r > 1.1;
     if(r > worst) { worst = r; where = c.mesh + " " + c.function; }
-    if(rc > worst_cpu) { worst_cpu = rc; where_cpu = c.mesh + " " + c.function; }
   }
-  if(compared == 0) return;
-  out << "| automatic path ≤ 1.1× the faster of the two paths, every case of the paths table | worst " << fmt(worst) << "× ("
-      << where << "); " << fmt(worst_cpu) << "× (" << where_cpu << "); above 1.1× on " << above << " of " << compared
-      << " (wall) | " << verdict(worst <= 1.1, worst_cpu <= 1.1) << " |\n";
+};
+
+void write_choice_target(std::ostream& out, const std::vector<Graph_case>& rs)
+{
+  Worst_ratio paired, wall, cpu;
+  for(const Graph_case& c : rs) {
+    if(!in_paths_section(c)) continue;
+    paired.add(paired_choice_ratio(c), c);
+    wall.add(chosen_seconds(c) / faster_seconds(c), c);
+    cpu.add(chosen_cpu(c) / faster_cpu(c), c);
+  }
+  if(paired.compared == 0) return;
+  out << "| automatic path ≤ 1.1× the faster of the two paths, every case of the paths table | paired by round: worst "
+      << fmt(paired.worst) << "× (" << paired.where << "), above 1.1× on " << paired.above << " of " << paired.compared
+      << "; medians of the separate runs: worst " << fmt(wall.worst) << "× (" << wall.where << "); " << fmt(cpu.worst)
+      << "× (" << cpu.where << "), above 1.1× on " << wall.above << " of " << wall.compared << " (wall) | "
+      << (paired.worst <= 1.1 ? "met (paired)" : "NOT met") << " |\n";
 }
 
 void write_memory_target(std::ostream& out, const std::vector<Graph_case>& rs)
@@ -139,7 +163,7 @@ void write_paths_section(std::ostream& out, const std::vector<Graph_case>& rs)
     if(c.ours_status == "ok")
       rows << short_path(c.ours_info.at("path")) << " | **" << fmt_ms(chosen_seconds(c)) << "** | "
            << bytes_per_vertex(c.ours.at("peak_kb"), c.n) << " | " << ratio(chosen_seconds(c), faster_seconds(c)) << " ("
-           << ratio(chosen_cpu(c), faster_cpu(c)) << ") | "
+           << ratio(chosen_cpu(c), faster_cpu(c)) << "); " << fmt(paired_choice_ratio(c)) << " | "
            << (sm ? ratio(chosen_seconds(c), chosen_seconds(*sm)) + " (" + ratio(chosen_cpu(c), chosen_cpu(*sm)) + ")" : "–")
            << " |\n";
     else
@@ -157,10 +181,12 @@ void write_paths_section(std::ostream& out, const std::vector<Graph_case>& rs)
          "above the loaded mesh per vertex. *traced / settled*: saddles the loop-saddle path traced / settled "
          "without tracing. *loop steps*: classify · sort · sweeps · trace · cut · contour trees of the loop-saddle "
          "path. *graphs*: the two paths' nodes and arcs (input vertex ids) compared. *chosen / faster*: automatic "
-         "against the faster forced path, wall (CPU). *noisy / smooth*: automatic on the noisy f against automatic "
+         "against the faster forced path, wall (CPU) of the medians; then paired: the median over the rounds of "
+         "automatic against the faster path's run of the same round. *noisy / smooth*: automatic on the noisy f against automatic "
          "on the smooth f of the same mesh, wall (CPU).\n\n"
          "| mesh | n | f | s | traced / settled | L (all, predicted) | **all-saddle** | B/vertex | **loop-saddle** "
-         "| B/vertex | loop steps | graphs | automatic path | **automatic** | B/vertex | chosen / faster | noisy / smooth |\n"
+         "| B/vertex | loop steps | graphs | automatic path | **automatic** | B/vertex | chosen / faster; paired | "
+         "noisy / smooth |\n"
          "|---|--:|---|--:|--:|--:|--:|--:|--:|--:|--:|---|---|--:|--:|--:|--:|\n"
       << rows.str() << "\n";
 }

@@ -150,10 +150,6 @@ void write_series_table(std::ostream& out, const std::vector<Graph_case>& rs, co
   out << "\n";
 }
 
-} // namespace
-
-namespace {
-
 // One more run of `job`: a raw.csv line, its samples, and its info from its first run.
 void run_graph_job_once(Context& ctx, const Case_id& id, const Mesh& mesh, Scalar_map f, Graph_job& job,
                         std::map<std::string, std::vector<double> >& samples)
@@ -171,6 +167,7 @@ void run_graph_job_once(Context& ctx, const Case_id& id, const Mesh& mesh, Scala
   for(const char* k : {"setup", "order", "classify", "trace", "cut", "patches", "assemble", "sort", "sweeps",
                        "contour_tree", "seconds", "cpu", "peak_kb"})
     samples[k].push_back(res.num(k));
+  g.run_seconds.push_back(res.num("seconds"));
   if(r == 0) {
     for(const char* k : {"nodes", "arcs", "contours", "L", "cut_vertices", "cut_faces", "loops", "saddle_nodes", "path",
                          "saddles", "traced_saddles"})
@@ -205,7 +202,7 @@ Graph_job ours_job(const Graph_case& c, Graph_runs& result)
 void take_ours(const Graph_runs& g, Graph_case& c, Graph_signature& signature)
 {
   c.ours_status = g.status; c.ours_message = g.message; c.ours_runs = g.runs;
-  c.ours = g.median; c.ours_info = g.info;
+  c.ours = g.median; c.ours_info = g.info; c.ours_run_seconds = g.run_seconds;
   signature = g.signature;
 }
 
