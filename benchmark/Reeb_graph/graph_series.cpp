@@ -87,9 +87,10 @@ void run_mesh(Context& ctx, Vtk_runs& vtk, std::vector<Graph_case>& cases, const
     Graph_runs ours;
     std::vector<Graph_job> jobs{ours_job(c, ours)};
     if(in_paths_section(c)) add_path_jobs(c, max_L, jobs);
-    run_graph_jobs(ctx, c, mesh, f, repeats, jobs);
+    run_graph_jobs(ctx, c, mesh, f, in_paths_section(c) ? opt.paths_rounds : repeats, jobs);
     Graph_signature signature;
     take_ours(ours, c, signature);
+    if(in_paths_section(c)) run_output_alone(ctx, repeats, c);
     if(!opt.only_paths()) {
       if(spec.saddle_ratio > 0) run_pruned(ctx, mesh, f, repeats, c);
 #ifdef CGAL_LINKED_WITH_TBB

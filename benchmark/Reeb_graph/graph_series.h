@@ -44,6 +44,7 @@ struct Graph_case : Case_id
   std::map<std::string, double> ours;        // medians: setup, order, ..., seconds, peak_kb
   std::vector<double> ours_run_seconds;      // of every run, in order
   std::map<std::string, std::string> ours_info; // nodes, arcs, contours, L, cut_vertices, loops
+  double output_alone = std::nan("");      // median seconds of job_output_alone with ours' nodes and arcs
   std::size_t predicted_L = 0;
   bool predicted_capped = false;
   // peers

@@ -144,6 +144,21 @@ void add_path_jobs(Graph_case& c, std::size_t max_L, std::vector<Graph_job>& job
   jobs.push_back({"loop-saddles", CGAL::Reeb_graph_contouring::loop_saddles, false, &c.loop_saddles});
 }
 
+void run_output_alone(Context& ctx, int repeats, Graph_case& c)
+{
+  if(c.ours_status != "ok") return;
+  const std::size_t nodes = std::stoul(c.ours_info.at("nodes")), arcs = std::stoul(c.ours_info.at("arcs"));
+  std::vector<double> seconds;
+  for(int r = 0; r < repeats; ++r) {
+    const Child_result res = run_in_child([&](Kv& kv) { job_output_alone(nodes, arcs, kv); }, ctx.opt.ours_budget,
+                                          ctx.opt.mem_limit_gb);
+    ctx.raw.row(c, "output-alone", r, res, "");
+    if(res.status != "ok") return;
+    seconds.push_back(res.num("seconds"));
+  }
+  c.output_alone = median(seconds);
+}
+
 void write_paths_targets(std::ostream& out, const std::vector<Graph_case>& rs)
 {
   write_choice_target(out, rs);
@@ -164,10 +179,13 @@ void write_paths_section(std::ostream& out, const std::vector<Graph_case>& rs)
       rows << short_path(c.ours_info.at("path")) << " | **" << fmt_ms(chosen_seconds(c)) << "** | "
            << bytes_per_vertex(c.ours.at("peak_kb"), c.n) << " | " << ratio(chosen_seconds(c), faster_seconds(c)) << " ("
            << ratio(chosen_cpu(c), faster_cpu(c)) << "); " << fmt(paired_choice_ratio(c)) << " | "
-           << (sm ? ratio(chosen_seconds(c), chosen_seconds(*sm)) + " (" + ratio(chosen_cpu(c), chosen_cpu(*sm)) + ")" : "–")
+           << fmt_ms(c.output_alone) << " | "
+           << (sm ? ratio(chosen_seconds(c), chosen_seconds(*sm)) + " (" + ratio(chosen_cpu(c), chosen_cpu(*sm)) + "); " +
+                        ratio(chosen_seconds(c) - c.output_alone, chosen_seconds(*sm) - sm->output_alone)
+                  : "–")
            << " |\n";
     else
-      rows << c.ours_status << ": " << c.ours_message << " | – | – | – | – |\n";
+      rows << c.ours_status << ": " << c.ours_message << " | – | – | – | – | – |\n";
   }
   if(rows.str().empty()) return;
   out << "## Graph paths: all saddles, loop saddles, and the automatic choice\n\n"
@@ -183,11 +201,14 @@ void write_paths_section(std::ostream& out, const std::vector<Graph_case>& rs)
          "path. *graphs*: the two paths' nodes and arcs (input vertex ids) compared. *chosen / faster*: automatic "
          "against the faster forced path, wall (CPU) of the medians; then paired: the median over the rounds of "
          "automatic against the faster path's run of the same round. *noisy / smooth*: automatic on the noisy f against automatic "
-         "on the smooth f of the same mesh, wall (CPU).\n\n"
+         "on the smooth f of the same mesh, wall (CPU); then the same without the output alone. *output alone*: an "
+         "`adjacency_list` with as many nodes and arcs as the automatic graph, each arc embedded by three points, "
+         "made in a forked child as the builder makes its result, with nothing computed: what a result of that "
+         "size costs, whatever computes it.\n\n"
          "| mesh | n | f | s | traced / settled | L (all, predicted) | **all-saddle** | B/vertex | **loop-saddle** "
          "| B/vertex | loop steps | graphs | automatic path | **automatic** | B/vertex | chosen / faster; paired | "
-         "noisy / smooth |\n"
-         "|---|--:|---|--:|--:|--:|--:|--:|--:|--:|--:|---|---|--:|--:|--:|--:|\n"
+         "output alone | noisy / smooth; without the output |\n"
+         "|---|--:|---|--:|--:|--:|--:|--:|--:|--:|--:|---|---|--:|--:|--:|--:|--:|\n"
       << rows.str() << "\n";
 }
 

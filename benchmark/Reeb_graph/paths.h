@@ -28,6 +28,9 @@ bool in_paths_section(const Graph_case& c);
 // marked skipped when its predicted length exceeds the budget max_L).
 void add_path_jobs(Graph_case& c, std::size_t max_L, std::vector<Graph_job>& jobs);
 
+// Fills c.output_alone: the result of ours (its numbers of nodes and arcs) made alone.
+void run_output_alone(Context& ctx, int repeats, Graph_case& c);
+
 // The targets rows: the automatic choice within 1.1x of the faster path, memory at 1M.
 void write_paths_targets(std::ostream& out, const std::vector<Graph_case>& rs);
 // The section "Graph paths".

@@ -46,6 +46,28 @@ const char* path_name(CGAL::Reeb_graph_contouring c)
   }
 }
 
+void job_output_alone(std::size_t nodes, std::size_t arcs, Kv& kv)
+{
+  typedef Mesh::Point Point;
+  const double t0 = now_seconds();
+  Graph rg;
+  rg.m_vertices.reserve(nodes);
+  for(std::size_t i = 0; i < nodes; ++i) {
+    auto& node = rg[add_vertex(rg)];
+    node.vertex = Mesh::Vertex_index(Mesh::size_type(i));
+    node.value = double(i);
+    node.point = Point(double(i), 0, 0);
+  }
+  for(std::size_t i = 0; nodes != 0 && i < arcs; ++i) {
+    // Ends near each other, as an arc's nodes are in the order of the glue.
+    const auto e = add_edge(i % nodes, (i + 1 + i * 2654435761u % 64) % nodes, rg).first;
+    rg[e].patch = i;
+    rg[e].embedding = {Point(0, 0, 0), Point(0, 0, 1), Point(1, 0, 0)};
+  }
+  kv.put_double("seconds", now_seconds() - t0);
+  kv.put("nodes", num_vertices(rg));
+}
+
 template <class ConcurrencyTag>
 void job_ours(const Mesh& mesh, Scalar_map f, bool signature, Kv& kv, bool whole_cut_size,
               CGAL::Reeb_graph_contouring contouring)

@@ -38,6 +38,11 @@ template <class ConcurrencyTag = CGAL::Sequential_tag>
 void job_ours(const Mesh& mesh, Scalar_map f, bool signature, Kv& kv, bool whole_cut_size = true,
               CGAL::Reeb_graph_contouring contouring = CGAL::Reeb_graph_contouring::automatic);
 
+// The result alone: a Graph of `nodes` nodes and `arcs` arcs, each embedded by three points,
+// made as the builder makes its output (the nodes reserved, then the arcs one by one), with
+// nothing computed. What the result of such a graph costs, whatever computes it. Reports seconds.
+void job_output_alone(std::size_t nodes, std::size_t arcs, Kv& kv);
+
 extern template void job_ours<CGAL::Sequential_tag>(const Mesh&, Scalar_map, bool, Kv&, bool,
                                                     CGAL::Reeb_graph_contouring);
 extern template void job_ours<CGAL::Parallel_if_available_tag>(const Mesh&, Scalar_map, bool, Kv&, bool,

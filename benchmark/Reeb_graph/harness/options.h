@@ -30,6 +30,9 @@ struct Options
   std::size_t max_L_real = 2000000; // the same for the real meshes
   double mem_limit_gb = 6;          // address-space cap of each child above the parent
   int repeats_small = 5, repeats_large = 3;
+  // Where the automatic path is compared with the two forced ones (the paths section), their runs
+  // are paired round by round, and more rounds narrow the spread of the paired ratio.
+  int paths_rounds = 9;
   std::size_t large_n = 200000;     // meshes with at least this many vertices are "large"
   double noise_saddle_ratio = 0.1;  // noisy f: target s / n
   // the parts of the run: "graph" (the series above, with the paths), "paths" (only ours and
