@@ -460,6 +460,53 @@ TEST_CASE("automatic contouring: all saddles on a smooth function, loop saddles 
   CHECK(builder.contouring_used() == CGAL::Reeb_graph_contouring::all_saddles);
 }
 
+// The automatic choice from the whole even sample of saddles, as the cost model states it: the
+// reference for the choice, which stops sampling once it is decided.
+template <class Order>
+bool whole_sample_prefers_loop_saddles(const Mesh& m, const Order& order, const std::vector<std::size_t>& saddles)
+{
+  if(saddles.empty()) return false;
+  const std::size_t step = (saddles.size() + 31) / 32;
+  std::size_t sampled = 0, crossings = 0;
+  for(std::size_t i = 0; i < saddles.size(); i += step, ++sampled) {
+    std::vector<CGAL::Reeb_graph_internal::Critical_contour<Mesh> > contours;
+    CGAL::Reeb_graph_internal::trace_saddle_contours(Mesh::Vertex_index(Mesh::size_type(saddles[i])), m, order, contours);
+    for(const auto& c : contours) crossings += c.crossed.size();
+  }
+  const double chi = double(num_vertices(m)) - double(num_edges(m)) + double(num_faces(m));
+  const double share = std::min(1.0, std::max(0.0, 2.0 - chi) / double(saddles.size()));
+  return double(crossings) / double(sampled) * double(saddles.size()) * (1.0 - share) > 0.05 * double(num_vertices(m));
+}
+
+TEST_CASE("automatic contouring: the early-stopped sample makes the choice of the whole sample")
+{
+  typedef CGAL::Reeb_graph_internal::Vertex_order<double, CGAL::Reeb_graph_traits<test_meshes::Kernel> > Order;
+  std::size_t loop_choices = 0, all_choices = 0;
+  for(Mesh m : {test_meshes::torus(96, 48), test_meshes::genus_surface(3, 4), test_meshes::disk_with_holes(2, 16)}) {
+    const auto smooth = test_meshes::height_values(m, dx, dy, dz);
+    const auto noise = test_meshes::random_values(m, 5);
+    for(double amplitude : {0.0, 0.0003, 0.001, 0.003, 0.01, 0.03, 0.1}) {
+      std::vector<double> values = smooth;
+      for(std::size_t i = 0; i < values.size(); ++i) values[i] += amplitude * noise[i];
+      auto f = function_map(m, values);
+      Order order;
+      order.assign(std::vector<Mesh::Vertex_index>(vertices(m).begin(), vertices(m).end()), f);
+      std::vector<CGAL::Reeb_graph_internal::Vertex_class> classes;
+      CGAL::Reeb_graph_internal::classify_vertices<CGAL::Sequential_tag>(m, order, classes);
+      std::vector<std::size_t> saddles;
+      for(std::size_t v = 0; v < classes.size(); ++v)
+        if(classes[v].type == CGAL::Critical_point_type::saddle) saddles.push_back(v);
+      const bool loop = CGAL::Reeb_graph_internal::loop_saddles_are_cheaper(m, order, saddles);
+      CHECK_EQUAL(loop, whole_sample_prefers_loop_saddles(m, order, saddles));
+      ++(loop ? loop_choices : all_choices);
+      m.remove_property_map(f);
+    }
+  }
+  // Both choices were made, so the comparison tells them apart.
+  CHECK(loop_choices > 0);
+  CHECK(all_choices > 0);
+}
+
 TEST_CASE("loop saddles: the segmentation made afterwards numbers its patches as the graph's arcs")
 {
   for(Mesh m : {test_meshes::genus_surface(2, 3), test_meshes::disk_with_holes(3, 12)}) {
