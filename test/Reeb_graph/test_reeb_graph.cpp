@@ -496,7 +496,9 @@ TEST_CASE("automatic contouring: the early-stopped sample makes the choice of th
       std::vector<std::size_t> saddles;
       for(std::size_t v = 0; v < classes.size(); ++v)
         if(classes[v].type == CGAL::Critical_point_type::saddle) saddles.push_back(v);
-      const bool loop = CGAL::Reeb_graph_internal::loop_saddles_are_cheaper(m, order, saddles);
+      CGAL::Reeb_graph_internal::Sampled_contours<Mesh> sampled;
+      const bool loop = CGAL::Reeb_graph_internal::loop_saddles_are_cheaper(m, order, saddles, sampled);
+      if(loop) CHECK(!sampled.empty());
       CHECK_EQUAL(loop, whole_sample_prefers_loop_saddles(m, order, saddles));
       ++(loop ? loop_choices : all_choices);
       m.remove_property_map(f);

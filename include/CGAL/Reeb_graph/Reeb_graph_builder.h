@@ -152,8 +152,9 @@ public:
     make_whole_cut_ = nullptr;
     complete_all_saddles_ = nullptr;
     used_ = contouring_;
+    sampled_contours_.clear();   // none of an earlier call
     if(used_ == Reeb_graph_contouring::automatic)
-      used_ = Reeb_graph_internal::loop_saddles_are_cheaper(base(), order, saddles_by_value_)
+      used_ = Reeb_graph_internal::loop_saddles_are_cheaper(base(), order, saddles_by_value_, sampled_contours_)
               ? Reeb_graph_contouring::loop_saddles : Reeb_graph_contouring::all_saddles;
     if(used_ == Reeb_graph_contouring::all_saddles) {
       std::vector<Reeb_graph_internal::Link_ends>().swap(link_ends);   // frees it
@@ -379,15 +380,20 @@ private:
   }
 
   // Saddles are traced independently, each into its own list; the lists are concatenated in
-  // the processing order, so parallel tracing gives the sequential result.
+  // the processing order, so parallel tracing gives the sequential result. The saddles that the
+  // automatic choice sampled are not traced again (the same call made their contours).
   template <class Order>
   void trace_contours(const Order& order, const std::vector<std::size_t>& saddles)
   {
     std::vector<std::vector<Reeb_graph_internal::Critical_contour<Cut_mesh> > > traced(saddles.size());
     Reeb_graph_internal::for_each_index<ConcurrencyTag>(saddles.size(), [&](std::size_t i) {
-      Reeb_graph_internal::trace_saddle_contours(vertex_descriptor(typename Cut_mesh::size_type(saddles[i])),
-                                                 base(), order, traced[i]);
+      const auto sample = std::lower_bound(sampled_contours_.begin(), sampled_contours_.end(), saddles[i],
+                                           [](const auto& s, std::size_t v) { return s.first < v; });
+      if(sample != sampled_contours_.end() && sample->first == saddles[i]) traced[i] = std::move(sample->second);
+      else Reeb_graph_internal::trace_saddle_contours(vertex_descriptor(typename Cut_mesh::size_type(saddles[i])),
+                                                      base(), order, traced[i]);
     });
+    Reeb_graph_internal::Sampled_contours<Cut_mesh>().swap(sampled_contours_);
     contours_.clear();
     for(auto& t : traced) std::move(t.begin(), t.end(), std::back_inserter(contours_));
     traced_saddles_ = saddles.size();
@@ -678,6 +684,7 @@ private:
   Cut_mesh own_copy_;
   std::vector<Reeb_graph_internal::Vertex_class> classes_;
   std::vector<Reeb_graph_internal::Critical_contour<Cut_mesh> > contours_;
+  Reeb_graph_internal::Sampled_contours<Cut_mesh> sampled_contours_;   // by the automatic choice, until traced
   Reeb_graph_internal::Cut_mesh<Point_3> part_;       // the cut of the part the graph needs
   Reeb_graph_internal::Outside_patches outside_;      // the patches of the rest
   // The cut of the whole mesh, made on demand by `make_whole_cut_` (set by each computation).

@@ -16,6 +16,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #if defined(__unix__) || defined(__APPLE__)
@@ -38,14 +39,22 @@ constexpr double loop_path_crossings_per_vertex = 0.05;
 // The saddles whose contours are traced to estimate the length of all of them.
 constexpr std::size_t sampled_saddles = 32;
 
+// Saddles with their traced contours.
+template <class Mesh>
+using Sampled_contours = std::vector<std::pair<std::size_t, std::vector<Critical_contour<Mesh> > > >;
+
 // Whether the loop-saddle path is expected to be faster than the all-saddle one on this function:
 // the total length of the critical contours is estimated from an even sample of the saddles
 // (in vertex order, which is unrelated to their values), each traced as the all-saddle path would.
 // The sampling stops once the crossings met so far decide it whatever the rest would add: on a
-// noisy function one contour around the shape does, and it is the expensive case.
+// noisy function one contour around the shape does, and it is the expensive case. The sampled
+// saddles and their contours go into `sampled` (in increasing saddle order), for the path taken
+// not to trace them again.
 template <class Mesh, class Order>
-bool loop_saddles_are_cheaper(const Mesh& m, const Order& order, const std::vector<std::size_t>& saddles)
+bool loop_saddles_are_cheaper(const Mesh& m, const Order& order, const std::vector<std::size_t>& saddles,
+                              Sampled_contours<Mesh>& sampled)
 {
+  sampled.clear();
   if(saddles.empty()) return false;
   const std::size_t step = (saddles.size() + sampled_saddles - 1) / sampled_saddles;
   const std::size_t samples = (saddles.size() + step - 1) / step;
@@ -58,12 +67,11 @@ bool loop_saddles_are_cheaper(const Mesh& m, const Order& order, const std::vect
   };
   const double threshold = loop_path_crossings_per_vertex * double(num_vertices(m));
   std::size_t crossings = 0;
-  std::vector<Critical_contour<Mesh> > contours;
   for(std::size_t i = 0; i < saddles.size() && !(saved_length(crossings) > threshold); i += step) {
-    contours.clear();
+    sampled.emplace_back(saddles[i], std::vector<Critical_contour<Mesh> >());
     trace_saddle_contours(typename boost::graph_traits<Mesh>::vertex_descriptor(typename Mesh::size_type(saddles[i])),
-                          m, order, contours);
-    for(const auto& c : contours) crossings += c.crossed.size();
+                          m, order, sampled.back().second);
+    for(const auto& c : sampled.back().second) crossings += c.crossed.size();
   }
   return saved_length(crossings) > threshold;
 }
