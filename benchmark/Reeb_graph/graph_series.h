@@ -28,12 +28,14 @@ struct Graph_runs
 {
   std::string status = "not run", message;
   int runs = 0;
-  std::map<std::string, double> median;      // setup, the steps, seconds, cpu, peak_kb
+  std::map<std::string, std::vector<double> > samples;   // of every run, in order: setup, the steps, seconds, ...
+  std::map<std::string, double> median;      // of the samples
   std::map<std::string, std::string> info;   // of the first run: path, saddles, traced_saddles, nodes, arcs, L, ...
-  std::vector<double> run_seconds;            // of every run, in order
   Graph_signature signature;                 // of the first run
   double at(const char* k) const { auto it = median.find(k); return it == median.end() ? std::nan("") : it->second; }
   std::string get(const char* k) const { auto it = info.find(k); return it == info.end() ? std::string() : it->second; }
+  std::vector<double> of_runs(const char* k) const
+  { auto it = samples.find(k); return it == samples.end() ? std::vector<double>() : it->second; }
 };
 
 struct Graph_case : Case_id

@@ -71,9 +71,10 @@ std::string short_path(const std::string& path)
 double paired_choice_ratio(const Graph_case& c)
 {
   const Graph_runs& faster = seconds_of(c.all_saddles) < seconds_of(c.loop_saddles) ? c.all_saddles : c.loop_saddles;
+  const std::vector<double> runs = faster.of_runs("seconds");
   std::vector<double> ratios;
-  for(std::size_t r = 0; r < c.ours_run_seconds.size() && r < faster.run_seconds.size(); ++r)
-    ratios.push_back(c.ours_run_seconds[r] / faster.run_seconds[r]);
+  for(std::size_t r = 0; r < c.ours_run_seconds.size() && r < runs.size(); ++r)
+    ratios.push_back(c.ours_run_seconds[r] / runs[r]);
   return ratios.empty() ? std::nan("") : median(ratios);
 }
 

@@ -151,8 +151,7 @@ void write_series_table(std::ostream& out, const std::vector<Graph_case>& rs, co
 }
 
 // One more run of `job`: a raw.csv line, its samples, and its info from its first run.
-void run_graph_job_once(Context& ctx, const Case_id& id, const Mesh& mesh, Scalar_map f, Graph_job& job,
-                        std::map<std::string, std::vector<double> >& samples)
+void run_graph_job_once(Context& ctx, const Case_id& id, const Mesh& mesh, Scalar_map f, Graph_job& job)
 {
   Graph_runs& g = *job.result;
   const int r = g.runs;
@@ -166,8 +165,7 @@ void run_graph_job_once(Context& ctx, const Case_id& id, const Mesh& mesh, Scala
   if(res.status != "ok") { g.status = res.status; g.message = res.message; return; }
   for(const char* k : {"setup", "order", "classify", "trace", "cut", "patches", "assemble", "sort", "sweeps",
                        "contour_tree", "seconds", "cpu", "peak_kb"})
-    samples[k].push_back(res.num(k));
-  g.run_seconds.push_back(res.num("seconds"));
+    g.samples[k].push_back(res.num(k));
   if(r == 0) {
     for(const char* k : {"nodes", "arcs", "contours", "L", "cut_vertices", "cut_faces", "loops", "saddle_nodes", "path",
                          "saddles", "traced_saddles"})
@@ -183,13 +181,12 @@ void run_graph_job_once(Context& ctx, const Case_id& id, const Mesh& mesh, Scala
 void run_graph_jobs(Context& ctx, const Case_id& id, const Mesh& mesh, Scalar_map f, int repeats,
                     std::vector<Graph_job>& jobs)
 {
-  std::vector<std::map<std::string, std::vector<double> > > samples(jobs.size());
   for(Graph_job& job : jobs) job.result->status = "ok";
   for(int r = 0; r < repeats; ++r)
-    for(std::size_t j = 0; j < jobs.size(); ++j)
-      if(!jobs[j].finished && jobs[j].result->status == "ok") run_graph_job_once(ctx, id, mesh, f, jobs[j], samples[j]);
-  for(std::size_t j = 0; j < jobs.size(); ++j)
-    for(auto& kvp : samples[j]) jobs[j].result->median[kvp.first] = median(kvp.second);
+    for(Graph_job& job : jobs)
+      if(!job.finished && job.result->status == "ok") run_graph_job_once(ctx, id, mesh, f, job);
+  for(Graph_job& job : jobs)
+    for(auto& kvp : job.result->samples) job.result->median[kvp.first] = median(kvp.second);
 }
 
 Graph_job ours_job(const Graph_case& c, Graph_runs& result)
@@ -202,7 +199,7 @@ Graph_job ours_job(const Graph_case& c, Graph_runs& result)
 void take_ours(const Graph_runs& g, Graph_case& c, Graph_signature& signature)
 {
   c.ours_status = g.status; c.ours_message = g.message; c.ours_runs = g.runs;
-  c.ours = g.median; c.ours_info = g.info; c.ours_run_seconds = g.run_seconds;
+  c.ours = g.median; c.ours_info = g.info; c.ours_run_seconds = g.of_runs("seconds");
   signature = g.signature;
 }
 

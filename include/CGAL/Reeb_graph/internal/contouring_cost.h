@@ -48,13 +48,12 @@ using Sampled_contours = std::vector<std::pair<std::size_t, std::vector<Critical
 // (in vertex order, which is unrelated to their values), each traced as the all-saddle path would.
 // The sampling stops once the crossings met so far decide it whatever the rest would add: on a
 // noisy function one contour around the shape does, and it is the expensive case. The sampled
-// saddles and their contours go into `sampled` (in increasing saddle order), for the path taken
-// not to trace them again.
+// saddles and their contours are appended to `sampled` (in increasing saddle order), for the
+// path taken not to trace them again.
 template <class Mesh, class Order>
 bool loop_saddles_are_cheaper(const Mesh& m, const Order& order, const std::vector<std::size_t>& saddles,
                               Sampled_contours<Mesh>& sampled)
 {
-  sampled.clear();
   if(saddles.empty()) return false;
   const std::size_t step = (saddles.size() + sampled_saddles - 1) / sampled_saddles;
   const std::size_t samples = (saddles.size() + step - 1) / step;
