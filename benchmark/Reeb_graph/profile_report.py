@@ -27,7 +27,7 @@ STEPS = [
     ("assemble", re.compile(r"Reeb_graph_assembler<|glue_contour_trees|build_loop_saddle_graph")),
     # the loop-saddle path's own steps
     ("sort", re.compile(r"sort_indices_by_value|vertices_in_order")),
-    ("sweeps", re.compile(r"sweep_merge_tree|numbered_vertex_adjacency|is_settled|saddle_sectors|Saddle_sweep_visitor")),
+    ("sweeps", re.compile(r"make_sweep_graph|sweep_merge_tree|numbered_vertex_adjacency|is_settled|Saddle_sweep_visitor")),
     ("contour_tree", re.compile(r"merge_join_split_trees")),
     ("patches (cut graph)", re.compile(r"Cut_graph_maker<")),
     ("builder (other)", re.compile(r"Reeb_graph_builder<.*>::operator\(\)")),

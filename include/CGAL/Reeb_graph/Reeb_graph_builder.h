@@ -144,9 +144,9 @@ public:
       throw;
     }
     lap(times_.order);
-    // The link ends, for the sweep graph of the loop-saddle path, unless that path is excluded.
-    std::vector<Reeb_graph_internal::Link_ends> link_ends;
-    classify_checking_mesh(order, contouring_ == Reeb_graph_contouring::all_saddles ? nullptr : &link_ends);
+    // What the sweep graph of the loop-saddle path reads of the links, unless that path is excluded.
+    Reeb_graph_internal::Vertex_links links;
+    classify_checking_mesh(order, contouring_ == Reeb_graph_contouring::all_saddles ? nullptr : &links);
     collect_saddles();
     lap(times_.classify);
     make_whole_cut_ = nullptr;
@@ -157,11 +157,11 @@ public:
       used_ = Reeb_graph_internal::loop_saddles_are_cheaper(base(), order, saddles_by_value_, sampled_contours_)
               ? Reeb_graph_contouring::loop_saddles : Reeb_graph_contouring::all_saddles;
     if(used_ == Reeb_graph_contouring::all_saddles) {
-      std::vector<Reeb_graph_internal::Link_ends>().swap(link_ends);   // frees it
+      links = Reeb_graph_internal::Vertex_links();   // frees it
       all_saddle_graph(order_ptr, rg, lap);
       return;
     }
-    loop_saddle_graph(order, std::move(link_ends), rg, lap);
+    loop_saddle_graph(order, std::move(links), rg, lap);
     complete_all_saddles_ = [order_ptr](Reeb_graph_builder& b) { b.make_all_saddle_cut(order_ptr); };
   }
 
@@ -340,9 +340,9 @@ private:
   // The classification's walk around every vertex is also the check that the mesh is manifold
   // and that its faces are triangles.
   template <class Order>
-  void classify_checking_mesh(const Order& order, std::vector<Reeb_graph_internal::Link_ends>* link_ends = nullptr)
+  void classify_checking_mesh(const Order& order, Reeb_graph_internal::Vertex_links* links = nullptr)
   {
-    check_mesh(Reeb_graph_internal::classify_vertices<ConcurrencyTag>(base(), order, classes_, link_ends));
+    check_mesh(Reeb_graph_internal::classify_vertices<ConcurrencyTag>(base(), order, classes_, links));
   }
 
   // A vertex whose faces form several fans around it has no single link to classify: the
@@ -466,16 +466,16 @@ private:
   // surface, merge its join and split trees into contour trees and glue them. What the graph
   // does not need is freed before the graph is made.
   template <class Order, class ReebGraph>
-  void loop_saddle_graph(const Order& order, std::vector<Reeb_graph_internal::Link_ends>&& link_ends, ReebGraph& rg,
+  void loop_saddle_graph(const Order& order, Reeb_graph_internal::Vertex_links&& links, ReebGraph& rg,
                          Stopwatch& lap)
   {
-    build_loop_saddle_graph(glued_contour_trees(order, std::move(link_ends), lap), order, rg);
+    build_loop_saddle_graph(glued_contour_trees(order, std::move(links), lap), order, rg);
     lap(times_.assemble);
   }
 
   template <class Order>
   Reeb_graph_internal::Glued_graph glued_contour_trees(const Order& order,
-                                                       std::vector<Reeb_graph_internal::Link_ends> link_ends, Stopwatch& lap)
+                                                       Reeb_graph_internal::Vertex_links links, Stopwatch& lap)
   {
     namespace RGI = Reeb_graph_internal;
     const std::vector<std::uint32_t> by_rank = RGI::vertices_in_order(order);
@@ -487,8 +487,8 @@ private:
               [&rank](std::size_t a, std::size_t b) { return rank[a] < rank[b]; });
     lap(times_.sort);
     RGI::Sweep_graph g;
-    RGI::make_sweep_graph(base(), order, classes_, link_ends, by_rank, rank, g);
-    std::vector<RGI::Link_ends>().swap(link_ends);   // frees it
+    RGI::make_sweep_graph(classes_, links, by_rank, rank, g);
+    links = RGI::Vertex_links();   // frees it
     std::vector<RGI::Saddle_sweep> at_saddle(saddles_by_value_.size());
     RGI::Sweep_sets sets;
     RGI::Merge_tree join, split;
@@ -546,14 +546,38 @@ private:
   template <class Order, class ReebGraph>
   void build_loop_saddle_graph(Reeb_graph_internal::Glued_graph&& glued, const Order& order, ReebGraph& rg)
   {
-    Reeb_graph_internal::clear_for_nodes(rg, glued.nodes.size());
-    for(std::uint32_t v : glued.nodes)
-      Reeb_graph_internal::fill_reeb_graph_node(rg[add_vertex(rg)], v, input_vertex(v), classes_[v],
-                                                typename Traits::FT(order.value(v)), point(v));
+    namespace RGI = Reeb_graph_internal;
+    // The nodes and the arcs' vertices are scattered over the mesh: what comes `ahead` steps
+    // later is asked for in advance.
+    const std::size_t ahead = 16, nodes = glued.nodes.size(), arcs = glued.arcs.size();
+    RGI::clear_for_nodes(rg, nodes);
+    for(std::size_t i = 0; i < nodes; ++i) {
+      if(i + ahead < nodes) {
+        const std::uint32_t later = glued.nodes[i + ahead];
+        RGI::prefetch(&classes_[later]);
+        RGI::prefetch(&order.value(later));
+        RGI::prefetch(&point(later));
+      }
+      const std::uint32_t v = glued.nodes[i];
+      RGI::fill_reeb_graph_node(rg[add_vertex(rg)], v, input_vertex(v), classes_[v], typename Traits::FT(order.value(v)),
+                                point(v));
+    }
     // The classes are not needed any more, unless the all-saddle cut is asked for, which makes
     // them again: the arcs that come now are the peak of the path's memory.
-    std::vector<Reeb_graph_internal::Vertex_class>().swap(classes_);
-    for(std::size_t i = 0; i < glued.arcs.size(); ++i) {
+    std::vector<RGI::Vertex_class>().swap(classes_);
+    std::vector<std::uint32_t> up(nodes, 0), down(nodes, 0);
+    for(const auto& a : glued.arcs) {
+      ++up[a.lower];
+      ++down[a.upper];
+    }
+    for(std::size_t v = 0; v < nodes; ++v) RGI::reserve_node_arcs(rg, v, up[v], down[v], 0);
+    for(std::size_t i = 0; i < arcs; ++i) {
+      if(i + ahead / 2 < arcs) {   // an arc reads more than a node
+        const auto& later = glued.arcs[i + ahead / 2];
+        for(std::uint32_t k = later.first; k != later.last && k != later.first + ahead; ++k)
+          RGI::prefetch(&point(glued.members[k]));
+        RGI::prefetch(&point(glued.nodes[later.upper]));
+      }
       const auto& a = glued.arcs[i];
       const auto e = add_edge(a.lower, a.upper, rg).first;
       rg[e].patch = i;

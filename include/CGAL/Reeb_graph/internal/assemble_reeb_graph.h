@@ -75,6 +75,31 @@ void clear_for_nodes(ReebGraph& rg, std::size_t, long) { rg.clear(); }
 template <class ReebGraph>
 void clear_for_nodes(ReebGraph& rg, std::size_t nodes) { clear_for_nodes(rg, nodes, 0); }
 
+// Asks the cache for what a loop will read a few steps later, where the compiler can: the loops
+// over the nodes and arcs of a noisy function's graph read the mesh at scattered places.
+inline void prefetch(const void* p)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
+}
+
+// Makes room at node v for `up` arcs going up and `down` coming down, where (as above) the
+// stored vertices are public and keep both lists: a saddle's lists are allocated once instead of
+// growing.
+template <class ReebGraph>
+auto reserve_node_arcs(ReebGraph& rg, std::size_t v, std::size_t up, std::size_t down, int)
+    -> decltype(rg.m_vertices[v].m_out_edges.reserve(up), rg.m_vertices[v].m_in_edges.reserve(down), void())
+{
+  rg.m_vertices[v].m_out_edges.reserve(up);
+  rg.m_vertices[v].m_in_edges.reserve(down);
+}
+
+template <class ReebGraph>
+void reserve_node_arcs(ReebGraph&, std::size_t, std::size_t, std::size_t, long) {}
+
 template <class Traits, class Order, class InputVertices>
 class Reeb_graph_assembler
 {

@@ -11,9 +11,12 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <mutex>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -31,11 +34,22 @@ struct Vertex_class
 };
 
 // One link vertex below v and one above (-1 when there is none), for the sweeps of the
-// loop-saddle path: when v is not a saddle, all its link below (above) is one run. Kept apart
-// from the classes, which the builder keeps, since only the sweep graph reads them.
+// loop-saddle path: when v is not a saddle, all its link below (above) is one run.
 struct Link_ends
 {
   std::uint32_t lower = std::uint32_t(-1), upper = std::uint32_t(-1);
+};
+
+// What the sweep graph of the loop-saddle path reads of the links, gathered by the
+// classification while each star is in the cache (walking the stars of the saddles again, one
+// in ten vertices of a noisy function, would miss it at every halfedge). Kept apart from the
+// classes, which the builder keeps, since only the sweep graph reads it.
+struct Vertex_links
+{
+  std::vector<Link_ends> ends;   // by vertex; a saddle's are not used
+  // One link vertex of each sector of each saddle, in rotation order (`saddle_sectors`); the
+  // saddles in index order, saddle i's sectors from sector_start[i] to sector_start[i + 1].
+  std::vector<std::uint32_t> sector_start{0}, sectors;
 };
 
 // What the walks around the vertices met: their halfedges (each one once when every vertex is
@@ -57,6 +71,27 @@ last_incoming_halfedge(typename boost::graph_traits<Mesh>::vertex_descriptor v, 
   for(auto h : halfedges_around_target(h0, m))
     if(is_border(h, m)) return h;
   return h0;
+}
+
+// The sectors of `v`, the maximal runs of its link on one side of its level, in rotation order:
+// one link vertex of each. A border vertex's link is a path, from the link vertex after the
+// border to the one before it; a closed link starts at a change of side.
+template <class Mesh, class Order>
+void saddle_sectors(typename boost::graph_traits<Mesh>::vertex_descriptor v, bool on_border, const Mesh& m,
+                    const Order& order, std::vector<std::pair<std::size_t, bool> >& link,
+                    std::vector<std::uint32_t>& sectors)
+{
+  const std::size_t iv = v;
+  const auto last = on_border ? last_incoming_halfedge(v, m) : halfedge(v, m);
+  link.clear();   // (link vertex, whether it is below v)
+  for(auto h : halfedges_around_target(last, m)) link.emplace_back(source(h, m), order.less(source(h, m), iv));
+  const std::size_t k = link.size();
+  auto previous = [k](std::size_t i) { return i == 0 ? k - 1 : i - 1; };
+  std::size_t start = 1 % k;   // after the border halfedge, which comes first
+  if(!is_border(last, m))
+    for(start = 0; start < k && link[start].second == link[previous(start)].second; ++start) {}
+  for(std::size_t t = 0, i = start % k; t < k; ++t, i = (i + 1 == k ? 0 : i + 1))
+    if(t == 0 || link[i].second != link[previous(i)].second) sectors.push_back(std::uint32_t(link[i].first));
 }
 
 // One rotation around v. The halfedges h around v come in link order, and the link edge in
@@ -106,29 +141,53 @@ Vertex_class classify_vertex(typename boost::graph_traits<Mesh>::vertex_descript
   return c;
 }
 
-// Classification of all vertices, indexed by vertex index, and their link ends when `ends` is
-// given; each vertex depends on its star only, and the walks' sums do not depend on the
-// ranges, so the parallel version gives the same result.
+// Classification of all vertices, indexed by vertex index, and what the sweep graph reads of
+// their links when `links` is given; each vertex depends on its star only, and the walks' sums
+// do not depend on the ranges, so the parallel version gives the same result.
 template <class ConcurrencyTag, class Mesh, class Order>
 Vertex_walks classify_vertices(const Mesh& m, const Order& order, std::vector<Vertex_class>& classes,
-                               std::vector<Link_ends>* ends = nullptr)
+                               Vertex_links* links = nullptr)
 {
   typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
   classes.resize(num_vertices(m));   // every entry is written below
-  if(ends) ends->resize(num_vertices(m));
+  if(links) links->ends.resize(num_vertices(m));
   std::atomic<std::size_t> halfedges(0);
   std::atomic<bool> non_triangle(false), several_borders(false);
+  // The sectors of the saddles of each range, put in index order once all ranges are done.
+  struct Range_sectors { std::size_t begin; std::vector<std::uint32_t> counts, sectors; };
+  std::vector<Range_sectors> ranges;
+  std::mutex ranges_mutex;
   for_each_range<ConcurrencyTag>(classes.size(), [&](std::size_t begin, std::size_t end) {
     Vertex_walks walks;
+    Range_sectors here{begin, {}, {}};
+    std::vector<std::pair<std::size_t, bool> > link;
     for(std::size_t i = begin; i != end; ++i) {
+      const vertex_descriptor v{typename Mesh::size_type(i)};
       Link_ends e;
-      classes[i] = classify_vertex(vertex_descriptor(typename Mesh::size_type(i)), m, order, walks, e);
-      if(ends) (*ends)[i] = e;
+      const Vertex_class& c = classes[i] = classify_vertex(v, m, order, walks, e);
+      if(!links) continue;
+      links->ends[i] = e;
+      if(c.type != Critical_point_type::saddle) continue;
+      const std::size_t before = here.sectors.size();
+      saddle_sectors(v, c.on_border, m, order, link, here.sectors);
+      here.counts.push_back(std::uint32_t(here.sectors.size() - before));
     }
     halfedges += walks.halfedges;
     if(walks.non_triangle) non_triangle = true;
     if(walks.several_borders) several_borders = true;
+    if(!links) return;
+    std::lock_guard<std::mutex> lock(ranges_mutex);
+    ranges.push_back(std::move(here));
   });
+  if(links) {
+    std::sort(ranges.begin(), ranges.end(), [](const Range_sectors& a, const Range_sectors& b) { return a.begin < b.begin; });
+    links->sector_start.assign(1, 0);
+    links->sectors.clear();
+    for(const Range_sectors& r : ranges) {
+      for(std::uint32_t count : r.counts) links->sector_start.push_back(links->sector_start.back() + count);
+      links->sectors.insert(links->sectors.end(), r.sectors.begin(), r.sectors.end());
+    }
+  }
   Vertex_walks walks;
   walks.halfedges = halfedges;
   walks.non_triangle = non_triangle;

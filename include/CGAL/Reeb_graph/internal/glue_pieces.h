@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <numeric>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -225,6 +226,23 @@ struct Glued_graph
   std::vector<std::uint32_t> members;  // input vertex indices, arc by arc, each arc upward
 };
 
+// Sorts `arcs` by lower node, upper node and smallest vertex: by counting on the lower nodes
+// (numbered densely), then each node's few arcs up. Arcs with the same ends and no vertices are
+// alike: which comes first does not matter.
+inline void sort_by_ends(std::vector<Glued_graph::Arc>& arcs, std::size_t nodes)
+{
+  std::vector<std::uint32_t> end(nodes + 1, 0);   // of the arcs from each node, once placed
+  for(const auto& a : arcs) ++end[a.lower + 1];
+  std::partial_sum(end.begin(), end.end(), end.begin());
+  std::vector<Glued_graph::Arc> sorted(arcs.size());
+  for(const auto& a : arcs) sorted[end[a.lower]++] = a;
+  for(std::size_t v = 0, first = 0; v < nodes; first = end[v++])
+    std::sort(sorted.begin() + first, sorted.begin() + end[v], [](const Glued_graph::Arc& a, const Glued_graph::Arc& b) {
+      return a.upper != b.upper ? a.upper < b.upper : a.smallest_vertex < b.smallest_vertex;
+    });
+  arcs.swap(sorted);
+}
+
 // Glues the arcs of the contour trees of the pieces of `g`: the virtual nodes of a saddle
 // become the saddle. Fills `arc_of_vertex` (by input index: the arc number, or no_node for the
 // nodes and the vertices on no face).
@@ -254,6 +272,9 @@ inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_a
     if(k != 1) throw Reeb_graph_error("internal error: a piece meets a cut saddle along several curves");
   auto is_node = [&](std::uint32_t r) { return below[r] != 1 || above[r] != 1; };
   Glued_graph out;
+  std::size_t node_count = 0;
+  for(std::uint32_t r = 0; r < n; ++r) node_count += is_node(r);
+  out.nodes.reserve(node_count);
   std::vector<std::uint32_t> node_number(n, no_node);
   for(std::uint32_t r = 0; r < n; ++r) {
     if(!is_node(r)) continue;
@@ -270,6 +291,7 @@ inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_a
   // Every arc of the glued trees from a node starts an arc of the graph, which goes up through
   // regular vertices to the next node.
   out.members.reserve(n);
+  out.arcs.reserve(out.nodes.size() + 1);   // a connected graph has one arc per node, plus its loops, minus one
   for_each_arc([&](std::uint32_t lo, std::uint32_t hi) {
     const std::uint32_t a = glued(lo);
     if(!is_node(a)) return;
@@ -283,9 +305,7 @@ inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_a
     arc.last = std::uint32_t(out.members.size());
     out.arcs.push_back(arc);
   });
-  std::stable_sort(out.arcs.begin(), out.arcs.end(), [](const Glued_graph::Arc& a, const Glued_graph::Arc& b) {
-    return a.lower != b.lower ? a.lower < b.lower : a.upper != b.upper ? a.upper < b.upper : a.smallest_vertex < b.smallest_vertex;
-  });
+  sort_by_ends(out.arcs, out.nodes.size());
   arc_of_vertex.assign(n, no_node);
   for(std::uint32_t i = 0; i < out.arcs.size(); ++i)
     for(std::uint32_t k = out.arcs[i].first; k != out.arcs[i].last; ++k) arc_of_vertex[out.members[k]] = i;

@@ -87,46 +87,21 @@ struct Sweep_graph
   }
 };
 
-// The sectors of `v`, the maximal runs of its link on one side of its level, in rotation order:
-// one link vertex of each. A border vertex's link is a path, from the link vertex after the
-// border to the one before it; a closed link starts at a change of side.
-template <class Mesh, class Order>
-void saddle_sectors(typename boost::graph_traits<Mesh>::vertex_descriptor v, bool on_border, const Mesh& m,
-                    const Order& order, std::vector<std::pair<std::size_t, bool> >& link,
-                    std::vector<std::size_t>& sectors)
+// The graph of the input vertices, numbered by rank (`rank` is the inverse of `by_rank`), from
+// their classes and links: a saddle's row holds one vertex of each of its sectors (which are all
+// its swept neighbours need), in rotation order.
+inline void make_sweep_graph(const std::vector<Vertex_class>& classes, const Vertex_links& links,
+                             const std::vector<std::uint32_t>& by_rank, const std::vector<std::uint32_t>& rank,
+                             Sweep_graph& g)
 {
-  const std::size_t iv = v;
-  const auto last = on_border ? last_incoming_halfedge(v, m) : halfedge(v, m);
-  link.clear();   // (link vertex, whether it is below v)
-  for(auto h : halfedges_around_target(last, m)) link.emplace_back(source(h, m), order.less(source(h, m), iv));
-  const std::size_t k = link.size();
-  auto previous = [k](std::size_t i) { return i == 0 ? k - 1 : i - 1; };
-  std::size_t start = 1 % k;   // after the border halfedge, which comes first
-  if(!is_border(last, m))
-    for(start = 0; start < k && link[start].second == link[previous(start)].second; ++start) {}
-  sectors.clear();
-  for(std::size_t t = 0, i = start % k; t < k; ++t, i = (i + 1 == k ? 0 : i + 1))
-    if(t == 0 || link[i].second != link[previous(i)].second) sectors.push_back(link[i].first);
-}
-
-// The graph of the input vertices of `m`, numbered by rank (`rank` is the inverse of `by_rank`):
-// a saddle's row holds one vertex of each of its sectors (which are all its swept neighbours
-// need), in rotation order.
-template <class Mesh, class Order>
-void make_sweep_graph(const Mesh& m, const Order& order, const std::vector<Vertex_class>& classes,
-                      const std::vector<Link_ends>& ends, const std::vector<std::uint32_t>& by_rank,
-                      const std::vector<std::uint32_t>& rank, Sweep_graph& g)
-{
-  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
   const std::size_t n = by_rank.size();
   g = Sweep_graph();
   g.by_rank = &by_rank;
   g.links.resize(n);
   auto rank_of = [&rank](std::uint32_t v) { return v == std::uint32_t(-1) ? no_node : rank[v]; };
-  std::vector<std::pair<std::size_t, bool> > link;
-  std::vector<std::size_t> sectors;
   std::vector<std::uint32_t> row;
-  // By index: the classes and the mesh are read in memory order.
+  std::size_t saddle = 0;   // the saddles come in index order, as in `links`
+  // By index: the classes and the links are read in memory order.
   for(std::size_t v = 0; v < n; ++v) {
     const Vertex_class& c = classes[v];
     const std::uint32_t r = rank[v];
@@ -135,12 +110,13 @@ void make_sweep_graph(const Mesh& m, const Order& order, const std::vector<Verte
       continue;
     }
     if(c.type != Critical_point_type::saddle) {
-      g.links[r] = {rank_of(ends[v].lower), rank_of(ends[v].upper)};
+      g.links[r] = {rank_of(links.ends[v].lower), rank_of(links.ends[v].upper)};
       continue;
     }
-    saddle_sectors(vertex_descriptor(typename Mesh::size_type(v)), c.on_border, m, order, link, sectors);
     row.clear();
-    for(std::size_t u : sectors) row.push_back(rank[u]);
+    for(std::uint32_t k = links.sector_start[saddle]; k != links.sector_start[saddle + 1]; ++k)
+      row.push_back(rank[links.sectors[k]]);
+    ++saddle;
     g.give_row(r, g.add_row(row));
   }
 }

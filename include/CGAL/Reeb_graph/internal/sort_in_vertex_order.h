@@ -20,7 +20,7 @@ namespace Reeb_graph_internal {
 
 // The indices of `values` in the order `less`, into `sorted`. `less` must order by value first
 // (the sweeps and floods rely on it): the indices are put into about n/4 buckets by value, each
-// bucket is sorted with `less`, and one more pass checks the result: false when `less`
+// bucket is sorted with `less`, and the buckets' boundaries are checked: false when `less`
 // disagrees with the values. Values that cannot be bucketed (all equal, or a range that
 // overflows) are sorted with `less` alone. Sorting indices, not (value, index) pairs, writes a
 // quarter of the bytes, and the values stay in place (they fit a cache better).
@@ -45,21 +45,22 @@ bool sort_indices_by_value(const std::vector<double>& values, const Less& less, 
   for(double v : values) ++end[bucket(v)];
   std::partial_sum(end.begin(), end.end(), end.begin());
   for(std::size_t i = n; i-- > 0;) sorted[--end[bucket(values[i])]] = std::uint32_t(i);
+  // Each bucket is sorted with `less`, so the whole is sorted when each bucket's first index
+  // comes after the one before it (which was sorted just before, and is still in the cache).
   for(std::size_t b = 0; b < buckets; ++b) {
     std::uint32_t *first = sorted.data() + end[b], *last = sorted.data() + (b + 1 < buckets ? end[b + 1] : n);
     if(last - first > 16) {   // clustered values: one bucket can hold most of them
       std::sort(first, last, before);
-      continue;
+    } else {
+      for(std::uint32_t* i = first + 1; i < last; ++i) {   // a bucket usually holds a few indices
+        const std::uint32_t x = *i;
+        std::uint32_t* j = i;
+        for(; j != first && before(x, j[-1]); --j) *j = j[-1];
+        *j = x;
+      }
     }
-    for(std::uint32_t* i = first + 1; i < last; ++i) {   // a bucket usually holds a few indices
-      const std::uint32_t x = *i;
-      std::uint32_t* j = i;
-      for(; j != first && before(x, j[-1]); --j) *j = j[-1];
-      *j = x;
-    }
+    if(first != last && first != sorted.data() && before(*first, first[-1])) return false;
   }
-  for(std::size_t k = 1; k < n; ++k)
-    if(before(sorted[k], sorted[k - 1])) return false;
   return true;
 }
 
