@@ -565,12 +565,7 @@ private:
     // The classes are not needed any more, unless the all-saddle cut is asked for, which makes
     // them again: the arcs that come now are the peak of the path's memory.
     std::vector<RGI::Vertex_class>().swap(classes_);
-    std::vector<std::uint32_t> up(nodes, 0), down(nodes, 0);
-    for(const auto& a : glued.arcs) {
-      ++up[a.lower];
-      ++down[a.upper];
-    }
-    for(std::size_t v = 0; v < nodes; ++v) RGI::reserve_node_arcs(rg, v, up[v], down[v], 0);
+    RGI::reserve_arc_lists(rg, glued.arcs);
     for(std::size_t i = 0; i < arcs; ++i) {
       if(i + ahead / 2 < arcs) {   // an arc reads more than a node
         const auto& later = glued.arcs[i + ahead / 2];

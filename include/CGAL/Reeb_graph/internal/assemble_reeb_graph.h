@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <numeric>
 #include <sstream>
 #include <unordered_map>
@@ -87,8 +88,7 @@ inline void prefetch(const void* p)
 }
 
 // Makes room at node v for `up` arcs going up and `down` coming down, where (as above) the
-// stored vertices are public and keep both lists: a saddle's lists are allocated once instead of
-// growing.
+// stored vertices are public and keep both lists.
 template <class ReebGraph>
 auto reserve_node_arcs(ReebGraph& rg, std::size_t v, std::size_t up, std::size_t down, int)
     -> decltype(rg.m_vertices[v].m_out_edges.reserve(up), rg.m_vertices[v].m_in_edges.reserve(down), void())
@@ -99,6 +99,19 @@ auto reserve_node_arcs(ReebGraph& rg, std::size_t v, std::size_t up, std::size_t
 
 template <class ReebGraph>
 void reserve_node_arcs(ReebGraph&, std::size_t, std::size_t, std::size_t, long) {}
+
+// Makes room at every node of `rg` for the arcs to come (each with its `lower` and `upper` node
+// numbers): a saddle's lists are allocated once instead of growing.
+template <class ReebGraph, class Arcs>
+void reserve_arc_lists(ReebGraph& rg, const Arcs& arcs)
+{
+  std::vector<std::uint32_t> up(num_vertices(rg), 0), down(num_vertices(rg), 0);
+  for(const auto& a : arcs) {
+    ++up[a.lower];
+    ++down[a.upper];
+  }
+  for(std::size_t v = 0; v < up.size(); ++v) reserve_node_arcs(rg, v, up[v], down[v], 0);
+}
 
 template <class Traits, class Order, class InputVertices>
 class Reeb_graph_assembler
