@@ -272,9 +272,6 @@ inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_a
     if(k != 1) throw Reeb_graph_error("internal error: a piece meets a cut saddle along several curves");
   auto is_node = [&](std::uint32_t r) { return below[r] != 1 || above[r] != 1; };
   Glued_graph out;
-  std::size_t node_count = 0;
-  for(std::uint32_t r = 0; r < n; ++r) node_count += is_node(r);
-  out.nodes.reserve(node_count);
   std::vector<std::uint32_t> node_number(n, no_node);
   for(std::uint32_t r = 0; r < n; ++r) {
     if(!is_node(r)) continue;
