@@ -86,12 +86,29 @@ public:
   /// Barycenter of a nonempty range of points.
   struct Construct_barycenter
   {
-    /// the barycenter of `points`, a range of `Point_3`
+    /// the barycenter of `points`, a forward range of `Point_3`
     template <class PointRange>
     Point_3 operator()(const PointRange& points) const
     {
-      // A running mean: a sum of coordinates near the largest double would overflow. So can
-      // the difference of two of opposite signs: that step is then c / k - mean / k.
+      // The sum, divided once: one division per coordinate, not per point (exact number
+      // types are divided once).
+      FT x(0), y(0), z(0);
+      std::size_t n = 0;
+      for(const Point_3& p : points) {
+        x += p.x(); y += p.y(); z += p.z();
+        ++n;
+      }
+      const FT k(static_cast<double>(n));
+      if(CGAL::is_finite(x) && CGAL::is_finite(y) && CGAL::is_finite(z)) return Point_3(x / k, y / k, z / k);
+      return running_mean(points);
+    }
+
+  private:
+    // A sum of coordinates near the largest double overflows; a running mean does not. Nor does
+    // its step, (c - mean) / k, but where c - mean does, as c / k - mean / k.
+    template <class PointRange>
+    static Point_3 running_mean(const PointRange& points)
+    {
       FT x(0), y(0), z(0);
       std::size_t n = 0;
       auto step = [](FT& mean, const FT& c, const FT& k) {

@@ -57,8 +57,8 @@ public:
   /*!
     A function object with
     `template <class PointRange> Point_3 operator()(const PointRange& points) const`
-    that returns the barycenter of a non-empty range of `Point_3` (used to embed the arcs
-    through the critical loops).
+    that returns the barycenter of a non-empty forward range of `Point_3` (used to embed the
+    arcs through the critical loops and the centroids of their vertices).
   */
   typedef unspecified_type Construct_barycenter;
 

@@ -9,6 +9,7 @@
 
 #include <CGAL/Reeb_graph/internal/label_patches.h>
 #include <CGAL/Reeb_graph/internal/classify_critical_points.h>
+#include <CGAL/Reeb_graph/internal/prefetch.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -75,17 +76,6 @@ void clear_for_nodes(ReebGraph& rg, std::size_t, long) { rg.clear(); }
 
 template <class ReebGraph>
 void clear_for_nodes(ReebGraph& rg, std::size_t nodes) { clear_for_nodes(rg, nodes, 0); }
-
-// Asks the cache for what a loop will read a few steps later, where the compiler can: the loops
-// over the nodes and arcs of a noisy function's graph read the mesh at scattered places.
-inline void prefetch(const void* p)
-{
-#if defined(__GNUC__) || defined(__clang__)
-  __builtin_prefetch(p);
-#else
-  (void)p;
-#endif
-}
 
 // Makes room at node v for `up` arcs going up and `down` coming down, where (as above) the
 // stored vertices are public and keep both lists.

@@ -21,6 +21,7 @@
 #include <CGAL/Reeb_graph/internal/classify_critical_points.h>
 #include <CGAL/Reeb_graph/internal/contour_tree.h>
 #include <CGAL/Reeb_graph/internal/label_patches.h>
+#include <CGAL/Reeb_graph/internal/prefetch.h>
 #include <CGAL/Reeb_graph/internal/trace_critical_contours.h>
 
 #include <boost/graph/graph_traits.hpp>
@@ -273,7 +274,10 @@ inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_a
   auto is_node = [&](std::uint32_t r) { return below[r] != 1 || above[r] != 1; };
   Glued_graph out;
   std::vector<std::uint32_t> node_number(n, no_node);
+  // A node's class lies anywhere in `classes`: it is asked for `ahead` ranks before.
+  const std::uint32_t ahead = 32;
   for(std::uint32_t r = 0; r < n; ++r) {
+    if(r + ahead < n && is_node(r + ahead)) prefetch(&classes[by_rank[r + ahead]]);
     if(!is_node(r)) continue;
     const std::uint32_t v = by_rank[r];
     if(classes[v].isolated) continue;
