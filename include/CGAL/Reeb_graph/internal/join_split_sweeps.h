@@ -146,29 +146,37 @@ struct No_sweep_visitor
   void after_union(std::uint32_t, std::uint32_t) {}
 };
 
-// The union-find sets of a sweep, by rank (so that finds stay short), each with its top: the
-// node swept last, where its component grows from.
+// The union-find sets of a sweep, by rank (so that finds stay short). A root's entry holds, in
+// place of itself, the top of its set (the node swept last, where its component grows from),
+// marked with `root_bit`: the find that reaches a root reads its top with it.
 struct Sweep_sets
 {
-  std::vector<std::uint32_t> parent, top;
+  static constexpr std::uint32_t root_bit = std::uint32_t(1) << 31;   // node numbers stay below
+  std::vector<std::uint32_t> parent;
   std::vector<unsigned char> rank;
 
   void reset(std::size_t n)
   {
     if(parent.capacity() < n) {   // with room for the virtual nodes of a cut, not touched before
       parent.reserve(with_room_for_cut(n));
-      top.reserve(with_room_for_cut(n));
       rank.reserve(with_room_for_cut(n));
     }
     parent.resize(n);
-    top.resize(n);
     rank.assign(n, 0);
   }
+  bool is_root(std::uint32_t x) const { return (parent[x] & root_bit) != 0; }
+  std::uint32_t top(std::uint32_t root) const { return parent[root] & ~root_bit; }
+  void set_top(std::uint32_t root, std::uint32_t v) { parent[root] = root_bit | v; }
   std::uint32_t find(std::uint32_t x)
   {
-    while(parent[x] != x) x = parent[x] = parent[parent[x]];
+    while(!is_root(x)) {
+      const std::uint32_t p = parent[x];
+      if(is_root(p)) return p;
+      x = parent[x] = parent[p];
+    }
     return x;
   }
+  // Unites two roots; the caller sets the top of the root returned.
   std::uint32_t unite(std::uint32_t a, std::uint32_t b)
   {
     if(rank[a] < rank[b]) std::swap(a, b);
@@ -194,13 +202,13 @@ void restart_sweep(const Sweep_graph& g, std::uint32_t first, Sweep_sets& sets, 
     else if(!swept(t[v].parent)) t[v].parent = no_node;   // the top of its component
   }
   // Each swept node's parent was swept after it: going back from the last one, the parent's
-  // root is known first.
+  // root is known first. The top of each component is its root.
   for(std::uint32_t step = 0; step < n; ++step) {
     const std::uint32_t v = upward ? n - 1 - step : step;
     if(!swept(v)) continue;
-    const std::uint32_t p = t[v].parent, root = p == no_node ? v : sets.parent[p];
-    sets.parent[v] = root;
-    sets.top[root] = root;
+    const std::uint32_t p = t[v].parent;
+    if(p == no_node) sets.set_top(v, v);
+    else sets.parent[v] = sets.is_root(p) ? p : sets.parent[p];
   }
 }
 
@@ -234,13 +242,13 @@ void sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& visit, M
   g.for_each_in_order<upward>(first, [&](std::uint32_t v) {
     const std::uint32_t x = v < n ? (upward ? links[v].below : links[v].above) : Sweep_graph::with_row | g.virtual_row[v - n];
     if(x != no_node && !(x & Sweep_graph::with_row)) {   // v joins the component of x
-      const std::uint32_t r = sets.find(x), top = sets.top[r];
+      const std::uint32_t r = sets.find(x), top = sets.top(r);
       visit.before_union(v, &r, 1, find);
       t[top].parent = v;
       t[v].child_xor = top;
       t[v].children = 1;
       sets.parent[v] = r;
-      sets.top[r] = v;
+      sets.set_top(r, v);
       visit.after_union(v, r);
       return;
     }
@@ -250,16 +258,16 @@ void sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& visit, M
       for(std::uint32_t k = g.row_start[row]; k != g.row_start[row + 1]; ++k) meet(g.row_nodes[k], lv);
     }
     visit.before_union(v, roots.data(), roots.size(), find);
-    sets.parent[v] = v;
+    sets.set_top(v, v);
     std::uint32_t root = v;
     for(std::uint32_t r : roots) {
-      const std::uint32_t top = sets.top[r];
+      const std::uint32_t top = sets.top(r);   // before the union, which may overwrite it
       t[top].parent = v;
       t[v].child_xor ^= top;
       root = sets.unite(root, r);
     }
     t[v].children = std::uint32_t(roots.size());
-    sets.top[root] = v;
+    sets.set_top(root, v);
     visit.after_union(v, root);
   });
 }
