@@ -90,8 +90,7 @@ public:
     template <class PointRange>
     Point_3 operator()(const PointRange& points) const
     {
-      // The sum, divided once: one division per coordinate, not per point (exact number
-      // types are divided once).
+      // The sum, divided once: one division per coordinate, not one per point and coordinate.
       FT x(0), y(0), z(0);
       std::size_t n = 0;
       for(const Point_3& p : points) {
