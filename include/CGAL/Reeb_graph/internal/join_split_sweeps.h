@@ -208,7 +208,7 @@ void restart_sweep(const Sweep_graph& g, std::uint32_t first, Sweep_sets& sets, 
     if(!swept(v)) continue;
     const std::uint32_t p = t[v].parent;
     if(p == no_node) sets.set_top(v, v);
-    else sets.parent[v] = sets.is_root(p) ? p : sets.parent[p];
+    else sets.parent[v] = sets.find(p);   // one step at most: p points at its root
   }
 }
 
