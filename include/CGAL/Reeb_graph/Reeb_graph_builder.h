@@ -479,12 +479,17 @@ private:
   {
     namespace RGI = Reeb_graph_internal;
     const std::vector<std::uint32_t> by_rank = RGI::vertices_in_order(order);
+    // The saddles, picked in rank order from a bit per vertex (which fits a cache): no sort.
+    std::vector<bool> is_saddle(by_rank.size(), false);
+    for(std::size_t s : saddles_by_value_) is_saddle[s] = true;
+    saddles_by_value_.clear();
     std::vector<std::uint32_t> rank(by_rank.size());
-    for(std::uint32_t r = 0; r < by_rank.size(); ++r) rank[by_rank[r]] = r;
+    for(std::uint32_t r = 0; r < by_rank.size(); ++r) {
+      rank[by_rank[r]] = r;
+      if(is_saddle[by_rank[r]]) saddles_by_value_.push_back(by_rank[r]);
+    }
     const bool has_border = std::any_of(classes_.begin(), classes_.end(),
                                         [](const RGI::Vertex_class& c) { return c.on_border; });
-    std::sort(saddles_by_value_.begin(), saddles_by_value_.end(),
-              [&rank](std::size_t a, std::size_t b) { return rank[a] < rank[b]; });
     lap(times_.sort);
     RGI::Sweep_graph g;
     RGI::make_sweep_graph(classes_, links, by_rank, rank, g);
@@ -567,11 +572,14 @@ private:
     std::vector<RGI::Vertex_class>().swap(classes_);
     RGI::reserve_arc_lists(rg, glued.arcs);
     for(std::size_t i = 0; i < arcs; ++i) {
+      // The arcs come by lower node: their upper nodes' lists of arcs are scattered too.
+      if(i + ahead < arcs) RGI::prefetch_arcs_down(rg, glued.arcs[i + ahead].upper, false, 0);
       if(i + ahead / 2 < arcs) {   // an arc reads more than a node
         const auto& later = glued.arcs[i + ahead / 2];
         for(std::uint32_t k = later.first; k != later.last && k != later.first + ahead; ++k)
           RGI::prefetch(&point(glued.members[k]));
         RGI::prefetch(&point(glued.nodes[later.upper]));
+        RGI::prefetch_arcs_down(rg, later.upper, true, 0);
       }
       const auto& a = glued.arcs[i];
       const auto e = add_edge(a.lower, a.upper, rg).first;

@@ -90,6 +90,21 @@ auto reserve_node_arcs(ReebGraph& rg, std::size_t v, std::size_t up, std::size_t
 template <class ReebGraph>
 void reserve_node_arcs(ReebGraph&, std::size_t, std::size_t, std::size_t, long) {}
 
+// Asks the cache for the list of the arcs coming down to node v, which an arc added to v grows:
+// the list itself (in the stored node), or, once that is in the cache, `where_next` the next
+// arc goes. (Where the stored vertices are public, as above.)
+template <class ReebGraph>
+auto prefetch_arcs_down(const ReebGraph& rg, std::size_t v, bool where_next, int)
+    -> decltype(rg.m_vertices[v].m_in_edges.data(), void())
+{
+  const auto& down = rg.m_vertices[v].m_in_edges;
+  if(where_next) prefetch(down.data() + down.size());
+  else prefetch(&down);
+}
+
+template <class ReebGraph>
+void prefetch_arcs_down(const ReebGraph&, std::size_t, bool, long) {}
+
 // Makes room at every node of `rg` for the arcs to come (each with its `lower` and `upper` node
 // numbers): a saddle's lists are allocated once instead of growing.
 template <class ReebGraph, class Arcs>

@@ -12,6 +12,7 @@
 #include <CGAL/Reeb_graph/internal/classify_critical_points.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/Iterator_range.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -99,25 +100,32 @@ inline void make_sweep_graph(const std::vector<Vertex_class>& classes, const Ver
   g.by_rank = &by_rank;
   g.links.resize(n);
   auto rank_of = [&rank](std::uint32_t v) { return v == std::uint32_t(-1) ? no_node : rank[v]; };
-  std::vector<std::uint32_t> row;
-  std::size_t saddle = 0;   // the saddles come in index order, as in `links`
-  // By index: the classes and the links are read in memory order.
+  std::uint32_t saddle = 0;   // the saddles come in index order, as in `links`
+  std::vector<std::uint32_t> ranked_sectors(links.sectors.size());
+  // By index: the classes and the links are read in memory order. A saddle's entry holds, for
+  // now, its number in `links`.
   for(std::size_t v = 0; v < n; ++v) {
     const Vertex_class& c = classes[v];
     const std::uint32_t r = rank[v];
     if(c.isolated) {
       g.links[r] = {Sweep_graph::absent_node, Sweep_graph::absent_node};
-      continue;
-    }
-    if(c.type != Critical_point_type::saddle) {
+    } else if(c.type != Critical_point_type::saddle) {
       g.links[r] = {rank_of(links.ends[v].lower), rank_of(links.ends[v].upper)};
-      continue;
+    } else {
+      for(std::uint32_t i = links.sector_start[saddle]; i != links.sector_start[saddle + 1]; ++i)
+        ranked_sectors[i] = rank[links.sectors[i]];
+      g.give_row(r, saddle++);
     }
-    row.clear();
-    for(std::uint32_t k = links.sector_start[saddle]; k != links.sector_start[saddle + 1]; ++k)
-      row.push_back(rank[links.sectors[k]]);
-    ++saddle;
-    g.give_row(r, g.add_row(row));
+  }
+  // The rows by rank, as the sweeps read them.
+  g.row_nodes.reserve(links.sectors.size());
+  g.row_start.reserve(saddle + 1);
+  g.row_is_full.reserve(saddle);
+  for(std::uint32_t r = 0; r < n; ++r) {
+    if(!g.has_row(r)) continue;
+    const std::uint32_t k = g.row_of(r);
+    g.give_row(r, g.add_row(CGAL::make_range(ranked_sectors.data() + links.sector_start[k],
+                                             ranked_sectors.data() + links.sector_start[k + 1])));
   }
 }
 

@@ -86,7 +86,7 @@ public:
   template <class Find>
   void before_union(std::uint32_t v, const std::uint32_t* roots, std::size_t count, const Find& find)
   {
-    if(g_.has_row(v)) record(v, find, out_[upward ? next_++ : --next_]);
+    if(g_.has_row(v)) record(v, count, find, out_[upward ? next_++ : --next_]);
     if(!has_border_) return;
     across_here_ = 0;
     for(std::size_t i = 0; i < count; ++i) across_here_ += across_[roots[i]];
@@ -103,22 +103,20 @@ public:
 private:
   bool is_swept(std::size_t u, std::size_t v) const { return order_.less(u, v) == upward; }
 
-  // The row of saddle v holds one vertex per sector, in rotation order.
+  // The row of saddle v holds one vertex per sector, in rotation order; the sweep found the
+  // `components` distinct roots of those already swept.
   template <class Find>
-  void record(std::uint32_t v, const Find& find, Saddle_sweep& s)
+  void record(std::uint32_t v, std::size_t components, const Find& find, Saddle_sweep& s)
   {
     const std::uint32_t row = g_.row_of(v);
     const int side = upward ? 0 : 1;
-    roots_.clear();
+    s.components[side] = std::uint32_t(components);
     for(std::uint32_t i = 0; i < g_.row_start[row + 1] - g_.row_start[row]; ++i) {
       const std::uint32_t u = g_.row_nodes[g_.row_start[row] + i];
       if((u < v) != upward) continue;
       ++s.sectors[side];
-      const std::uint32_t r = find(u);
-      if(std::find(roots_.begin(), roots_.end(), r) == roots_.end()) roots_.push_back(r);
-      if(has_border_ && across_[r] > 0) s.border_sides |= i < 64 ? std::uint64_t(1) << i : ~std::uint64_t(0);
+      if(has_border_ && across_[find(u)] > 0) s.border_sides |= i < 64 ? std::uint64_t(1) << i : ~std::uint64_t(0);
     }
-    s.components[side] = std::uint32_t(roots_.size());
   }
 
   const Mesh& m_;
@@ -131,7 +129,6 @@ private:
   std::vector<char> on_border_;        // by rank
   std::vector<std::int32_t> across_;   // per root
   std::int32_t across_here_ = 0;
-  std::vector<std::uint32_t> roots_;
 };
 
 } // namespace Reeb_graph_internal

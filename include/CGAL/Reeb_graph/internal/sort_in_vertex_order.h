@@ -7,6 +7,8 @@
 #ifndef CGAL_REEB_GRAPH_INTERNAL_SORT_IN_VERTEX_ORDER_H
 #define CGAL_REEB_GRAPH_INTERNAL_SORT_IN_VERTEX_ORDER_H
 
+#include <CGAL/Reeb_graph/internal/prefetch.h>
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -47,7 +49,9 @@ bool sort_indices_by_value(const std::vector<double>& values, const Less& less, 
   for(std::size_t i = n; i-- > 0;) sorted[--end[bucket(values[i])]] = std::uint32_t(i);
   // Each bucket is sorted with `less`, so the whole is sorted when each bucket's first index
   // comes after the one before it (which was sorted just before, and is still in the cache).
-  for(std::size_t b = 0; b < buckets; ++b) {
+  // The values of the indices a few buckets later are asked for in advance.
+  for(std::size_t b = 0, ahead = 0; b < buckets; ++b) {
+    for(const std::size_t to = (std::min)(n, std::size_t(end[b]) + 48); ahead < to; ++ahead) prefetch(&values[sorted[ahead]]);
     std::uint32_t *first = sorted.data() + end[b], *last = sorted.data() + (b + 1 < buckets ? end[b + 1] : n);
     if(last - first > 16) {   // clustered values: one bucket can hold most of them
       std::sort(first, last, before);
