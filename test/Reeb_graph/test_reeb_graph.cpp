@@ -15,6 +15,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <set>
 #include <sstream>
 
 using test_meshes::Mesh;
@@ -425,11 +426,55 @@ TEST_CASE("loop saddles: two traced saddles per loop of a closed surface, whatev
       Graph rg;
       builder(f, rg);
       CHECK(builder.contouring_used() == CGAL::Reeb_graph_contouring::loop_saddles);
-      if(count_multi_saddles(rg) == 0) CHECK_EQUAL(builder.number_of_traced_saddles(), 2 * std::size_t(g));
       CHECK(builder.number_of_traced_saddles() <= builder.number_of_saddles());
+      if(count_multi_saddles(rg) == 0) {
+        CHECK_EQUAL(builder.number_of_traced_saddles(), 2 * std::size_t(g));
+        // Half of them are cut, all highest or all lowest nodes of cycles, each along two loops.
+        CHECK_EQUAL(builder.number_of_critical_contours(), 2 * std::size_t(g));
+        std::set<std::size_t> in_degrees;
+        for(std::size_t i = 0; i < builder.number_of_critical_contours(); ++i) {
+          CHECK(builder.critical_contour_is_loop(i));
+          for(auto v : CGAL::make_range(vertices(rg)))
+            if(rg[v].vertex_index == builder.critical_contour_saddle(i)) in_degrees.insert(in_degree(v, rg));
+        }
+        CHECK(in_degrees.size() <= 1);
+      }
       m.remove_property_map(f);
     }
   }
+}
+
+TEST_CASE("loop saddles: the loops of a simple saddle tell its down-arcs, as the all-saddle graph does")
+{
+  typedef CGAL::Reeb_graph_internal::Vertex_order<double, CGAL::Reeb_graph_traits<test_meshes::Kernel> > Order;
+  std::size_t checked[3] = {0, 0, 0};   // by down-arcs: none told, 1, 2
+  for(int g = 1; g <= 3; ++g) {
+    Mesh m = test_meshes::genus_surface(g, 3);
+    std::vector<std::vector<double> > fields{test_meshes::height_values(m, dx, dy, dz)};
+    for(unsigned seed = 1; seed <= random_fields(2); ++seed) fields.push_back(test_meshes::random_values(m, seed));
+    for(const auto& values : fields) {
+      auto f = function_map(m, values);
+      Graph rg;
+      CGAL::compute_reeb_graph(m, f, rg, CGAL::parameters::contouring(CGAL::Reeb_graph_contouring::all_saddles));
+      Order order;
+      order.assign(std::vector<Mesh::Vertex_index>(vertices(m).begin(), vertices(m).end()), f);
+      for(auto v : CGAL::make_range(vertices(rg))) {
+        if(rg[v].type != CGAL::Critical_point_type::saddle || rg[v].multiplicity != 1) continue;
+        std::vector<CGAL::Reeb_graph_internal::Critical_contour<Mesh> > contours;
+        CGAL::Reeb_graph_internal::trace_saddle_contours(rg[v].vertex, m, order, contours);
+        CHECK_EQUAL(contours.size(), std::size_t(2));
+        for(const auto& c : contours) {
+          CHECK(c.closed);
+          const std::uint32_t a = CGAL::Reeb_graph_internal::down_arcs_of_simple_saddle(c, m, order);
+          CHECK_EQUAL(a, std::uint32_t(in_degree(v, rg)));
+          ++checked[a];
+        }
+      }
+      m.remove_property_map(f);
+    }
+  }
+  CHECK(checked[1] > 0);
+  CHECK(checked[2] > 0);
 }
 
 TEST_CASE("automatic contouring: all saddles on a smooth function, loop saddles on a noisy one")

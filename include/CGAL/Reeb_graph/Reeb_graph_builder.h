@@ -502,17 +502,25 @@ private:
     RGI::sweep_merge_tree<false>(g, sets,
         RGI::Saddle_sweep_visitor<false, Cut_mesh, Order>(base(), order, g, classes_, has_border, at_saddle), split);
     std::vector<std::size_t> traced;
+    std::vector<RGI::Saddle_sweep> traced_sweeps;
     for(std::size_t i = 0; i < saddles_by_value_.size(); ++i)
-      if(!RGI::is_settled(classes_[saddles_by_value_[i]], at_saddle[i])) traced.push_back(saddles_by_value_[i]);
+      if(!RGI::is_settled(classes_[saddles_by_value_[i]], at_saddle[i])) {
+        traced.push_back(saddles_by_value_[i]);
+        traced_sweeps.push_back(at_saddle[i]);
+      }
+    std::vector<RGI::Saddle_sweep>().swap(at_saddle);
     lap(times_.sweeps);
     trace_contours(order, traced);
+    const std::vector<RGI::Critical_contour<Cut_mesh> > traced_contours = std::move(contours_);
+    std::vector<std::size_t> cut = RGI::saddles_to_cut(traced, traced_sweeps, traced_contours, classes_, rank, base(), order);
     lap(times_.trace);
-    if(!traced.empty()) {
-      cut_along_loop_saddles(order, traced, rank, g, lap);
-      // The cut changes nothing below the lowest traced saddle and above the highest one: the
+    if(!cut.empty()) {
+      if(!cut_along_loop_saddles(order, cut, cut.size() < traced.size(), traced_contours, rank, g, lap))
+        cut_along_loop_saddles(order, cut = traced, false, traced_contours, rank, g, lap);
+      // The cut changes nothing below the lowest cut saddle and above the highest one: the
       // sweeps of the cut surface go on from there.
-      std::uint32_t lowest = rank[traced.front()], highest = lowest;
-      for(std::size_t s : traced) {
+      std::uint32_t lowest = rank[cut.front()], highest = lowest;
+      for(std::size_t s : cut) {
         lowest = (std::min)(lowest, rank[s]);
         highest = (std::max)(highest, rank[s]);
       }
@@ -530,20 +538,36 @@ private:
     return RGI::glue_contour_trees(g, ct, classes_, loop_arc_of_vertex_);
   }
 
+  // Cuts the part of the mesh around the contours of the saddles `cut` and puts the cut into `g`.
+  // With `check_curves` (when only some of the traced saddles are cut), returns false, leaving
+  // `g` as it was, if the pieces of the part do not tell apart the three curves of each one: two
+  // curves of a saddle can then lie in one piece of the cut surface and be joined through
+  // contours of other saddles, which only cutting at all the traced saddles rules out.
   template <class Order>
-  void cut_along_loop_saddles(const Order& order, const std::vector<std::size_t>& traced,
+  bool cut_along_loop_saddles(const Order& order, const std::vector<std::size_t>& cut, bool check_curves,
+                              const std::vector<Reeb_graph_internal::Critical_contour<Cut_mesh> >& traced_contours,
                               const std::vector<std::uint32_t>& rank, Reeb_graph_internal::Sweep_graph& g, Stopwatch& lap)
   {
-    Reeb_graph_internal::Contour_cutter<Traits, Order>(base(), order, traits_).cut_part(contours_, traced, part_);
+    std::vector<char> is_cut(classes_.size(), 0);
+    for(std::size_t s : cut) is_cut[s] = 1;
+    contours_.clear();
+    for(const auto& c : traced_contours)
+      if(is_cut[c.saddle]) contours_.push_back(c);
+    Reeb_graph_internal::Contour_cutter<Traits, Order>(base(), order, traits_).cut_part(contours_, cut, part_);
     lap(times_.cut);
     Reeb_graph_internal::label_patches(part_);
-    std::vector<char> is_traced(classes_.size(), 0);
-    for(std::size_t s : traced) is_traced[s] = 1;
-    Reeb_graph_internal::Cut_graph_maker<Point_3>(base(), part_, is_traced, rank)(contours_, g);
-    // The sweep graph has the cut now: only the contours' points stay (the all-saddle cut makes
-    // its own part).
-    Reeb_graph_internal::keep_contour_points_only(part_);
+    Reeb_graph_internal::Cut_graph_maker<Point_3> make_cut_graph(base(), part_, is_cut, rank);
+    const bool apart = !check_curves || std::all_of(cut.begin(), cut.end(), [&](std::size_t s) {
+      return make_cut_graph.curves_at(rank[s]) == 3;
+    });
+    if(apart) {
+      make_cut_graph(contours_, g);
+      // The sweep graph has the cut now: only the contours' points stay (the all-saddle cut
+      // makes its own part).
+      Reeb_graph_internal::keep_contour_points_only(part_);
+    }
     lap(times_.patches);
+    return apart;
   }
 
   // The nodes and arcs of the glued graph into `rg`; each arc is embedded through its lower

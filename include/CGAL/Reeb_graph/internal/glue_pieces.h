@@ -48,6 +48,11 @@ class Cut_graph_maker
   typedef typename Mesh::size_type size_type;
   typedef typename Mesh::Vertex_index vertex_descriptor;
   typedef std::pair<std::uint32_t, std::size_t> Key;   // (saddle rank, piece)
+  struct Key_rank_less
+  {
+    bool operator()(const Key& k, std::uint32_t r) const { return k.first < r; }
+    bool operator()(std::uint32_t r, const Key& k) const { return r < k.first; }
+  };
 
 public:
   // `part` is the cut of the part around the contours, its "f:patch" the components of the part.
@@ -55,12 +60,21 @@ public:
                   const std::vector<char>& traced, const std::vector<std::uint32_t>& rank)
     : input_(input), part_(part), traced_(traced), rank_(rank),
       patch_(part.mesh.template property_map<typename Mesh::Face_index, std::size_t>("f:patch").first)
-  {}
+  {
+    collect_virtual_nodes();
+  }
+
+  // The number of curves that the cut makes at the saddle of rank r, told apart by the pieces
+  // of the part: one per arc of the graph at r, unless a piece of the part joins two of them.
+  std::size_t curves_at(std::uint32_t saddle_rank) const
+  {
+    const auto at = std::equal_range(keys_.begin(), keys_.end(), saddle_rank, Key_rank_less());
+    return std::size_t(at.second - at.first);
+  }
 
   void operator()(const std::vector<Critical_contour<Mesh> >& contours, Sweep_graph& g)
   {
     n_ = g.input_size();
-    collect_virtual_nodes();
     g.virtual_level.clear();
     for(const Key& k : keys_) g.virtual_level.push_back(k.first);
     link_virtual_nodes(g);

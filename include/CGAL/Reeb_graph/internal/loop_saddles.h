@@ -19,12 +19,17 @@
 //   leave a + b = 3); a multiple saddle is traced when any direction may be open.
 // Every cycle of the graph has a highest node with a deficit, so cutting along the contours of
 // the saddles that are not settled leaves pieces whose Reeb graphs are trees.
+//
+// Half of them are enough when the traced saddles are simple and their contours loops: every
+// cycle has a highest node with a deficit below (j < a) and a lowest one with a deficit above
+// (m < b), so cutting at the saddles of one kind alone leaves no cycle (`saddles_to_cut`).
 
 #ifndef CGAL_REEB_GRAPH_INTERNAL_LOOP_SADDLES_H
 #define CGAL_REEB_GRAPH_INTERNAL_LOOP_SADDLES_H
 
 #include <CGAL/Reeb_graph/internal/classify_critical_points.h>
 #include <CGAL/Reeb_graph/internal/join_split_sweeps.h>
+#include <CGAL/Reeb_graph/internal/trace_critical_contours.h>
 #include <CGAL/boost/graph/iterator.h>
 
 #include <algorithm>
@@ -130,6 +135,61 @@ private:
   std::vector<std::int32_t> across_;   // per root
   std::int32_t across_here_ = 0;
 };
+
+// The number of down-arcs of a simple saddle s inside the surface whose contour `c` is a loop,
+// or 0 when the loop does not tell it. Its contour is a figure eight: each loop leaves s by a
+// germ and comes back by a neighbouring one (on an orientable surface the loops do not cross,
+// since a + b = 3), enclosing the sector between them, whose side the level curve next to the
+// loop keeps. Two lower sectors enclosed make two curves below s, and one above it.
+template <class Mesh, class Order>
+std::uint32_t down_arcs_of_simple_saddle(const Critical_contour<Mesh>& c, const Mesh& m, const Order& order)
+{
+  auto after = [&](typename boost::graph_traits<Mesh>::halfedge_descriptor h) { return opposite(next(h, m), m); };
+  std::size_t between = 0;   // germs met turning from the first germ to the last one
+  for(auto h = after(c.first_germ); h != c.last_germ; h = after(h)) between += is_germ(h, m, order);
+  if(between == 1) return 0;   // the loops would cross
+  // The link vertex after a germ is in the sector that follows it.
+  const auto first_of_sector = target(next(between == 0 ? c.first_germ : c.last_germ, m), m);
+  return order.less(std::size_t(first_of_sector), c.saddle) ? 2 : 1;
+}
+
+// The traced saddles (in rank order, their sweep records in `sweeps` and their contours, saddle
+// after saddle, in `contours`) along whose contours the mesh must be cut. When each of them is
+// a simple saddle inside the surface with two loops, a and b are known, and only the saddles
+// with a deficit below (`j < a`), or only those with one above (`m < b`), are cut: the kind
+// that costs less to sweep again, since the sweeps of the cut surface restart at the lowest cut
+// saddle upward and at the highest one downward, plus what the cut costs per crossed edge
+// (about a hundred vertices of a sweep: 1.9 us against 17 ns on the noisy 1M torus). Otherwise
+// they are all cut.
+template <class Mesh, class Order>
+std::vector<std::size_t> saddles_to_cut(const std::vector<std::size_t>& traced, const std::vector<Saddle_sweep>& sweeps,
+                                        const std::vector<Critical_contour<Mesh> >& contours,
+                                        const std::vector<Vertex_class>& classes, const std::vector<std::uint32_t>& rank,
+                                        const Mesh& m, const Order& order)
+{
+  std::vector<std::size_t> kind[2];   // deficit below (highest nodes of cycles), above (lowest)
+  std::size_t cost[2] = {0, 0}, c = 0;
+  std::uint32_t lowest[2] = {no_node, no_node}, highest[2] = {0, 0};
+  for(std::size_t i = 0; i < traced.size(); ++i) {
+    const std::size_t s = traced[i], first = c;
+    while(c < contours.size() && contours[c].saddle == s) ++c;
+    if(classes[s].on_border || classes[s].multiplicity != 1 || c - first != 2 ||
+       !contours[first].closed || !contours[first + 1].closed) return traced;
+    const std::uint32_t a = down_arcs_of_simple_saddle(contours[first], m, order);
+    if(a == 0 || down_arcs_of_simple_saddle(contours[first + 1], m, order) != a) return traced;
+    const bool below = sweeps[i].components[0] < a, above = sweeps[i].components[1] < 3 - a;
+    if(below == above) continue;   // no deficit (a contour that could have reached the border)
+    const int k = below ? 0 : 1;
+    kind[k].push_back(s);
+    cost[k] += 100 * (contours[first].crossed.size() + contours[first + 1].crossed.size());
+    lowest[k] = (std::min)(lowest[k], rank[s]);
+    highest[k] = (std::max)(highest[k], rank[s]);
+  }
+  if(kind[0].empty() != kind[1].empty()) return traced;   // (every cycle has both)
+  for(int k : {0, 1})
+    if(!kind[k].empty()) cost[k] += (rank.size() - lowest[k]) + highest[k];
+  return std::move(kind[cost[1] < cost[0] ? 1 : 0]);
+}
 
 } // namespace Reeb_graph_internal
 } // namespace CGAL
