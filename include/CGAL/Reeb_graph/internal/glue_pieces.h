@@ -7,11 +7,14 @@
 //
 // The cut boundary is one value: every point of a cut contour sits at the level of its saddle.
 // So each boundary curve that the cut makes is one virtual node at that level, a minimum of the
-// piece above it or a maximum of the piece below. A piece meets each cut saddle along one curve
-// at most (two would close a cycle whose highest node is inside the piece, but such a node has a
-// deficit and was cut), so a virtual node is a (saddle, piece) pair. The faces along one side of
-// a curve, the sectors of its saddle included, are connected inside the cut part, so the
-// components of the part alone tell the curves apart: the rest of the mesh is not labelled.
+// piece above it or a maximum of the piece below. The faces along one side of a curve, the
+// sectors of its saddle included, are connected inside the cut part, so a virtual node is a
+// (saddle, component of the part) pair: the rest of the mesh is not labelled. When every traced
+// saddle is cut, a piece of the cut surface meets each of them along one curve at most (two
+// would close a cycle whose lowest node is inside the piece, but such a node has a deficit and
+// was cut), so the components of the part tell the curves apart. When only the highest (or the
+// lowest) nodes of the cycles are cut, a piece can meet a saddle along two curves, and the
+// builder checks that the part still tells them apart (`curves_at`).
 // The glue identifies all the virtual nodes of a saddle with it; the nodes of the graph are then
 // the vertices whose arcs are not one below and one above.
 
