@@ -89,8 +89,8 @@ void write_table(const std::vector<Graph_case>& rs, const std::vector<Function_s
          "passes over the cut mesh; `~` = extrapolated from the passes done in "
       << fmt(opt.incremental_budget) << " s); *vtk* = `vtkReebGraph::Build`, stopped past " << fmt(opt.vtk_budget)
       << " s. Memory = peak resident set above the loaded mesh (VmHWM − VmRSS after `malloc_trim`, in the child), "
-         "per input vertex. s = saddle vertices of f, L = edges crossed by the contours that ours traced (all the "
-         "critical contours on the all-saddle path, those of the loop saddles on the other).\n\n";
+         "per input vertex. s = saddle vertices of f, L = edges crossed by the contours along which ours cut the mesh (all "
+         "the critical contours on the all-saddle path, those of the loop saddles it cut on the other).\n\n";
 
   if(!rs.empty()) write_graph_sections(out, rs, opt);
   write_pruned_section(out, rs);

@@ -394,7 +394,7 @@ int run(const Options& o)
       << "contouring: "
       << (builder.contouring_used() == CGAL::Reeb_graph_contouring::loop_saddles ? "loop saddles" : "all saddles")
       << ", " << builder.number_of_traced_saddles() << " of " << builder.number_of_saddles() << " saddles traced, "
-      << builder.number_of_critical_contours() << " critical contours crossing " << builder.critical_contour_length()
+      << "cut along " << builder.number_of_critical_contours() << " critical contours crossing " << builder.critical_contour_length()
       << " edges\n"
       << "time (ms): order " << 1e3 * t.order << ", classify " << 1e3 * t.classify;
   if(builder.contouring_used() == CGAL::Reeb_graph_contouring::loop_saddles)

@@ -228,7 +228,9 @@ public:
 
   /// The time of each step of the last computation.
   const Reeb_graph_step_times& step_times() const { return times_; }
-  /// Number of critical contours (loops and border arcs) traced by the last computation.
+  /// Number of critical contours (loops and border arcs) along which the last computation cut
+  /// the mesh: all of them on the all-saddle path; on the other, those of the loop saddles it
+  /// cut (all of them, or, when they are simple, one per loop of the graph).
   std::size_t number_of_critical_contours() const { return contours_.size(); }
   /// The points of critical contour `i` (a loop through its saddle, or an arc from its saddle
   /// to the border) in order, starting at the saddle; a loop ends with the saddle again.

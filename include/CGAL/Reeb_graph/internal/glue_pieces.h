@@ -13,9 +13,9 @@
 // saddle is cut, a piece of the cut surface meets each of them along one curve at most (two
 // below the saddle would close a cycle whose lowest node is inside the piece, two above it one
 // whose highest node is, but such nodes have a deficit and were cut), so the components of the
-// part tell the curves apart. When only the highest (or the
-// lowest) nodes of the cycles are cut, a piece can meet a saddle along two curves, and the
-// builder checks that the part still tells them apart (`curves_at`).
+// part tell the curves apart. When only the highest (or the lowest) nodes of the cycles are
+// cut, a piece can meet a saddle along two curves, and the builder checks that the part still
+// tells them apart (`curves_at`).
 // The glue identifies all the virtual nodes of a saddle with it; the nodes of the graph are then
 // the vertices whose arcs are not one below and one above.
 

@@ -205,18 +205,21 @@ void restart_sweep(const Sweep_graph& g, std::uint32_t first, Sweep_sets& sets, 
   auto swept = [&](std::uint32_t v) { return v < n && (upward ? v < first : v > first); };
   sets.reset(g.size());
   t.nodes.resize(g.size());
-  for(std::uint32_t v = 0; v < t.nodes.size(); ++v) {
-    if(!swept(v)) t[v] = {no_node, 0, 0};
-    else if(!swept(t[v].parent)) t[v].parent = no_node;   // the top of its component
-  }
+  // The nodes not swept (the virtual ones among them) are cleared.
+  const Merge_tree::Node cleared{no_node, 0, 0};
+  std::fill(t.nodes.begin() + (upward ? first : 0), t.nodes.begin() + (upward ? n : first + 1), cleared);
+  std::fill(t.nodes.begin() + n, t.nodes.end(), cleared);
   // Each swept node's parent was swept after it: going back from the last one, the parent's
-  // root is known first. The top of each component is its root.
-  for(std::uint32_t step = 0; step < n; ++step) {
+  // root is known first. The top of each component (its parent not swept) is its root.
+  for(std::uint32_t step = upward ? n - first : first + 1; step < n; ++step) {
     const std::uint32_t v = upward ? n - 1 - step : step;
-    if(!swept(v)) continue;
     const std::uint32_t p = t[v].parent;
-    if(p == no_node) sets.set_top(v, v);
-    else sets.parent[v] = sets.find(p);   // one step at most: p points at its root
+    if(!swept(p)) {
+      t[v].parent = no_node;
+      sets.set_top(v, v);
+    } else {
+      sets.parent[v] = sets.find(p);   // one step at most: p points at its root
+    }
   }
 }
 
