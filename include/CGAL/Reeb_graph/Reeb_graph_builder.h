@@ -514,6 +514,7 @@ private:
     lap(times_.sweeps);
     trace_contours(order, traced);
     const std::vector<RGI::Critical_contour<Cut_mesh> > traced_contours = std::move(contours_);
+    contours_.clear();   // those of the saddles cut, below
     std::vector<std::size_t> cut = RGI::saddles_to_cut(traced, traced_sweeps, traced_contours, classes_, rank, base(), order);
     lap(times_.trace);
     if(!cut.empty()) {
