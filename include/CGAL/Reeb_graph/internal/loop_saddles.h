@@ -1,8 +1,9 @@
 // Copyright (c) 2026 The Reeb_graph developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Step 4 of the loop-saddle path: the saddles that the join and split sweeps settle, and the
-// others, the loop saddles, whose contours are traced and cut.
+// Step 4 of the loop-saddle path: the saddles that the join and split sweeps settle, the
+// others, the loop saddles, whose contours are traced, and those of them along whose contours
+// the mesh is cut.
 //
 // At a saddle s, a lower sectors' side curves (the level-set components just below f(s)
 // touching s) are the down-arcs of the graph, b upper ones its up-arcs. The join sweep counts
