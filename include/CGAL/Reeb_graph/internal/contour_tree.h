@@ -34,21 +34,25 @@ inline Contour_tree_arcs merge_join_split_trees(const Sweep_graph& g, Merge_tree
 {
   const std::uint32_t n = std::uint32_t(join.nodes.size());
   auto present = [&](std::uint32_t v) { return v >= g.input_size() || !g.is_absent(v); };
-  std::size_t components = 0;
-  for(std::uint32_t v = 0; v < n; ++v) components += present(v) && join.parent(v) == no_node;
   Contour_tree_arcs arcs;
   arcs.other.assign(n, no_node);
   arcs.lower.assign(n, 0);
   std::vector<std::uint32_t> leaves;
   auto is_leaf = [&](std::uint32_t v) { return join[v].children + split[v].children == 1; };
-  for(std::uint32_t v = 0; v < n; ++v)
+  std::size_t components = 0, removed = 0, nodes = 0;
+  for(std::uint32_t v = 0; v < n; ++v) {
+    if(!present(v)) continue;
+    ++nodes;
+    components += join.parent(v) == no_node;
     if(is_leaf(v)) leaves.push_back(v);
+  }
   // Removes leaf v of tree `a` (where its parent w loses it) and splices it out of tree `b`,
   // where its only child takes its place under its parent.
   auto remove = [&](std::uint32_t v, Merge_tree& a, Merge_tree& b) {
     const std::uint32_t w = a[v].parent;
     if(w == no_node) throw Reeb_graph_error("internal error: the join and split trees of a piece disagree");
     arcs.other[v] = w;
+    ++removed;
     --a[w].children;
     a[w].child_xor ^= v;
     const std::uint32_t c = b[v].child_xor, p = b[v].parent;
@@ -66,9 +70,8 @@ inline Contour_tree_arcs merge_join_split_trees(const Sweep_graph& g, Merge_tree
       remove(v, split, join);
     }                                                               // else the last node of its component
   }
-  std::size_t left = 0;
-  for(std::uint32_t v = 0; v < n; ++v) left += present(v) && arcs.other[v] == no_node;
-  if(left != components) throw Reeb_graph_error("internal error: a piece of the cut surface has a loop");
+  // Each component keeps its last node: one fewer removed means a node left in a cycle.
+  if(nodes - removed != components) throw Reeb_graph_error("internal error: a piece of the cut surface has a loop");
   return arcs;
 }
 
