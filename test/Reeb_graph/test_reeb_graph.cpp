@@ -186,6 +186,17 @@ unsigned random_fields(unsigned full)
   return quick && std::string(quick) == "1" ? (std::min)(full, 2u) : full;
 }
 
+// The height function and `random_fields(full)` random fields on `m`.
+std::vector<std::vector<double> > height_and_random_fields(const Mesh& m, unsigned full)
+{
+  std::vector<std::vector<double> > fields{test_meshes::height_values(m, dx, dy, dz)};
+  for(unsigned seed = 1; seed <= random_fields(full); ++seed) fields.push_back(test_meshes::random_values(m, seed));
+  return fields;
+}
+
+// The builder's order of the vertices, for the tests of its internal steps.
+typedef CGAL::Reeb_graph_internal::Vertex_order<double, CGAL::Reeb_graph_traits<test_meshes::Kernel> > Test_order;
+
 } // namespace
 
 TEST_CASE("sphere: one minimum, one maximum, one arc")
@@ -417,9 +428,7 @@ TEST_CASE("loop saddles: two traced saddles per loop of a closed surface, whatev
 {
   for(int g = 0; g <= 5; ++g) {
     Mesh m = test_meshes::genus_surface(g, 3);
-    std::vector<std::vector<double> > fields{test_meshes::height_values(m, dx, dy, dz)};
-    for(unsigned seed = 1; seed <= random_fields(3); ++seed) fields.push_back(test_meshes::random_values(m, seed));
-    for(const auto& values : fields) {
+    for(const auto& values : height_and_random_fields(m, 3)) {
       auto f = function_map(m, values);
       CGAL::Reeb_graph_builder<Mesh> builder(m);
       builder.set_contouring(CGAL::Reeb_graph_contouring::loop_saddles);
@@ -446,17 +455,14 @@ TEST_CASE("loop saddles: two traced saddles per loop of a closed surface, whatev
 
 TEST_CASE("loop saddles: the loops of a simple saddle tell its down-arcs, as the all-saddle graph does")
 {
-  typedef CGAL::Reeb_graph_internal::Vertex_order<double, CGAL::Reeb_graph_traits<test_meshes::Kernel> > Order;
   std::size_t checked[3] = {0, 0, 0};   // by down-arcs: none told, 1, 2
   for(int g = 1; g <= 3; ++g) {
     Mesh m = test_meshes::genus_surface(g, 3);
-    std::vector<std::vector<double> > fields{test_meshes::height_values(m, dx, dy, dz)};
-    for(unsigned seed = 1; seed <= random_fields(2); ++seed) fields.push_back(test_meshes::random_values(m, seed));
-    for(const auto& values : fields) {
+    for(const auto& values : height_and_random_fields(m, 2)) {
       auto f = function_map(m, values);
       Graph rg;
       CGAL::compute_reeb_graph(m, f, rg, CGAL::parameters::contouring(CGAL::Reeb_graph_contouring::all_saddles));
-      Order order;
+      Test_order order;
       order.assign(std::vector<Mesh::Vertex_index>(vertices(m).begin(), vertices(m).end()), f);
       for(auto v : CGAL::make_range(vertices(rg))) {
         if(rg[v].type != CGAL::Critical_point_type::saddle || rg[v].multiplicity != 1) continue;
@@ -525,7 +531,6 @@ bool whole_sample_prefers_loop_saddles(const Mesh& m, const Order& order, const 
 
 TEST_CASE("automatic contouring: the early-stopped sample makes the choice of the whole sample")
 {
-  typedef CGAL::Reeb_graph_internal::Vertex_order<double, CGAL::Reeb_graph_traits<test_meshes::Kernel> > Order;
   std::size_t loop_choices = 0, all_choices = 0;
   for(Mesh m : {test_meshes::torus(96, 48), test_meshes::genus_surface(3, 4), test_meshes::disk_with_holes(2, 16)}) {
     const auto smooth = test_meshes::height_values(m, dx, dy, dz);
@@ -534,7 +539,7 @@ TEST_CASE("automatic contouring: the early-stopped sample makes the choice of th
       std::vector<double> values = smooth;
       for(std::size_t i = 0; i < values.size(); ++i) values[i] += amplitude * noise[i];
       auto f = function_map(m, values);
-      Order order;
+      Test_order order;
       order.assign(std::vector<Mesh::Vertex_index>(vertices(m).begin(), vertices(m).end()), f);
       std::vector<CGAL::Reeb_graph_internal::Vertex_class> classes;
       CGAL::Reeb_graph_internal::classify_vertices<CGAL::Sequential_tag>(m, order, classes);
@@ -741,8 +746,7 @@ TEST_CASE("shared meshes: reference agreement (height + 20 random fields) up to 
     Mesh m;
     if(!test_meshes::read_off(dir + "/" + file, m)) { std::cout << "  " << file << ": not readable as a Surface_mesh, skipped" << std::endl; continue; }
     ++meshes;
-    std::vector<std::vector<double> > fields{test_meshes::height_values(m, dx, dy, dz)};
-    for(unsigned seed = 1; seed <= random_fields(20); ++seed) fields.push_back(test_meshes::random_values(m, seed));
+    const std::vector<std::vector<double> > fields = height_and_random_fields(m, 20);
     for(std::size_t k = 0; k < fields.size(); ++k) {
       ++cases;
       const bool ok = agrees_with_reference(m, fields[k], file + (k == 0 ? " height" : " random " + std::to_string(k)));

@@ -520,13 +520,9 @@ private:
     if(!cut.empty()) {
       if(!cut_along_loop_saddles(order, cut, cut.size() < traced.size(), traced_contours, rank, g, lap))
         cut_along_loop_saddles(order, cut = traced, false, traced_contours, rank, g, lap);
-      // The cut changes nothing below the lowest cut saddle and above the highest one: the
-      // sweeps of the cut surface go on from there.
-      std::uint32_t lowest = rank[cut.front()], highest = lowest;
-      for(std::size_t s : cut) {
-        lowest = (std::min)(lowest, rank[s]);
-        highest = (std::max)(highest, rank[s]);
-      }
+      // The cut changes nothing below the lowest cut saddle and above the highest one (the cut
+      // saddles come in rank order): the sweeps of the cut surface go on from there.
+      const std::uint32_t lowest = rank[cut.front()], highest = rank[cut.back()];
       RGI::restart_sweep<true>(g, lowest, sets, join);
       RGI::sweep_merge_tree<true>(g, sets, RGI::No_sweep_visitor(), join, lowest);
       RGI::restart_sweep<false>(g, highest, sets, split);

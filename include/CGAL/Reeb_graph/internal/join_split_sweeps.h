@@ -101,22 +101,20 @@ inline void make_sweep_graph(const std::vector<Vertex_class>& classes, const Ver
   g.links.resize(n);
   auto rank_of = [&rank](std::uint32_t v) { return v == std::uint32_t(-1) ? no_node : rank[v]; };
   std::uint32_t saddle = 0;   // the saddles come in index order, as in `links`
-  std::vector<std::uint32_t> ranked_sectors(links.sectors.size());
   // By index: the classes and the links are read in memory order. A saddle's entry holds, for
   // now, its number in `links`.
   for(std::size_t v = 0; v < n; ++v) {
     const Vertex_class& c = classes[v];
     const std::uint32_t r = rank[v];
-    if(c.isolated) {
+    if(c.isolated)
       g.links[r] = {Sweep_graph::absent_node, Sweep_graph::absent_node};
-    } else if(c.type != Critical_point_type::saddle) {
+    else if(c.type != Critical_point_type::saddle)
       g.links[r] = {rank_of(links.ends[v].lower), rank_of(links.ends[v].upper)};
-    } else {
-      for(std::uint32_t i = links.sector_start[saddle]; i != links.sector_start[saddle + 1]; ++i)
-        ranked_sectors[i] = rank[links.sectors[i]];
+    else
       g.give_row(r, saddle++);
-    }
   }
+  std::vector<std::uint32_t> ranked_sectors(links.sectors.size());
+  for(std::size_t i = 0; i < ranked_sectors.size(); ++i) ranked_sectors[i] = rank[links.sectors[i]];
   // The rows by rank, as the sweeps read them.
   g.row_nodes.reserve(links.sectors.size());
   g.row_start.reserve(saddle + 1);

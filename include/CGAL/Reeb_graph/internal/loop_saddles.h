@@ -154,14 +154,17 @@ std::uint32_t down_arcs_of_simple_saddle(const Critical_contour<Mesh>& c, const 
   return order.less(std::size_t(first_of_sector), c.saddle) ? 2 : 1;
 }
 
+// What cutting along one crossed edge costs, in vertices of a sweep (1.9 us against 17 ns on
+// the noisy 1M torus).
+constexpr std::size_t swept_vertices_per_cut_crossing = 100;
+
 // The traced saddles (in rank order, their sweep records in `sweeps` and their contours, saddle
-// after saddle, in `contours`) along whose contours the mesh must be cut. When each of them is
-// a simple saddle inside the surface with two loops, a and b are known, and only the saddles
-// with a deficit below (`j < a`), or only those with one above (`m < b`), are cut: the kind
-// that costs less to sweep again, since the sweeps of the cut surface restart at the lowest cut
-// saddle upward and at the highest one downward, plus what the cut costs per crossed edge
-// (about a hundred vertices of a sweep: 1.9 us against 17 ns on the noisy 1M torus). Otherwise
-// they are all cut.
+// after saddle, in `contours`) along whose contours the mesh must be cut, in rank order. When
+// each of them is a simple saddle inside the surface with two loops, a and b are known, and only
+// the saddles with a deficit below (`j < a`), or only those with one above (`m < b`), are cut:
+// the kind that costs less to sweep again, since the sweeps of the cut surface restart at the
+// lowest cut saddle upward and at the highest one downward, plus what its contours cost to cut.
+// Otherwise they are all cut.
 template <class Mesh, class Order>
 std::vector<std::size_t> saddles_to_cut(const std::vector<std::size_t>& traced, const std::vector<Saddle_sweep>& sweeps,
                                         const std::vector<Critical_contour<Mesh> >& contours,
@@ -170,7 +173,6 @@ std::vector<std::size_t> saddles_to_cut(const std::vector<std::size_t>& traced, 
 {
   std::vector<std::size_t> kind[2];   // deficit below (highest nodes of cycles), above (lowest)
   std::size_t cost[2] = {0, 0}, c = 0;
-  std::uint32_t lowest[2] = {no_node, no_node}, highest[2] = {0, 0};
   for(std::size_t i = 0; i < traced.size(); ++i) {
     const std::size_t s = traced[i], first = c;
     while(c < contours.size() && contours[c].saddle == s) ++c;
@@ -182,13 +184,11 @@ std::vector<std::size_t> saddles_to_cut(const std::vector<std::size_t>& traced, 
     if(below == above) continue;   // no deficit (a contour that could have reached the border)
     const int k = below ? 0 : 1;
     kind[k].push_back(s);
-    cost[k] += 100 * (contours[first].crossed.size() + contours[first + 1].crossed.size());
-    lowest[k] = (std::min)(lowest[k], rank[s]);
-    highest[k] = (std::max)(highest[k], rank[s]);
+    cost[k] += swept_vertices_per_cut_crossing * (contours[first].crossed.size() + contours[first + 1].crossed.size());
   }
   if(kind[0].empty() != kind[1].empty()) return traced;   // (every cycle has both)
   for(int k : {0, 1})
-    if(!kind[k].empty()) cost[k] += (rank.size() - lowest[k]) + highest[k];
+    if(!kind[k].empty()) cost[k] += (rank.size() - rank[kind[k].front()]) + rank[kind[k].back()];
   return std::move(kind[cost[1] < cost[0] ? 1 : 0]);
 }
 
