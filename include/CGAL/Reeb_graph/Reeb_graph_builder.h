@@ -601,13 +601,14 @@ private:
         const auto& later = glued.arcs[i + ahead / 2];
         for(std::uint32_t k = later.first; k != later.last && k != later.first + ahead; ++k)
           RGI::prefetch(&point(glued.members[k]));
-        RGI::prefetch(&point(glued.nodes[later.upper]));
+        RGI::prefetch(&rg[later.upper].point);
         RGI::prefetch_arcs_down(rg, later.upper, true, 0);
       }
       const auto& a = glued.arcs[i];
       const auto e = add_edge(a.lower, a.upper, rg).first;
       rg[e].patch = i;
-      rg[e].embedding = arc_embedding(glued.nodes[a.lower], glued.nodes[a.upper],
+      // The ends' points from the nodes just made, the lower ones in order.
+      rg[e].embedding = arc_embedding(rg[a.lower].point, rg[a.upper].point,
                                       glued.members.data() + a.first, glued.members.data() + a.last);
     }
     // What the all-saddle cut compares with, kept once the arcs (the peak) are made.
@@ -623,20 +624,20 @@ private:
   // `members`: the vertices of the arc, upward, split into consecutive groups of (nearly) equal
   // counts, one per 16 vertices and at most four: no function value is read, the groups follow
   // where the vertices are, and the many short arcs of a noisy function get one centroid.
-  std::vector<Point_3> arc_embedding(std::size_t lower, std::size_t upper, const std::uint32_t* members,
+  std::vector<Point_3> arc_embedding(const Point_3& lower, const Point_3& upper, const std::uint32_t* members,
                                      const std::uint32_t* members_end) const
   {
     const std::size_t count = std::size_t(members_end - members), groups = (std::min)(std::size_t(4), (count + 15) / 16);
     auto point_of = [this](std::uint32_t v) -> const Point_3& { return point(v); };
     std::vector<Point_3> poly;
     poly.reserve(groups + 2);
-    poly.push_back(point(lower));
+    poly.push_back(lower);
     for(std::size_t b = 0; b < groups; ++b) {
       const std::uint32_t *first = members + b * count / groups, *last = members + (b + 1) * count / groups;
       poly.push_back(traits_.construct_barycenter_object()(CGAL::make_range(boost::make_transform_iterator(first, point_of),
                                                                             boost::make_transform_iterator(last, point_of))));
     }
-    poly.push_back(point(upper));
+    poly.push_back(upper);
     return poly;
   }
 

@@ -291,12 +291,15 @@ inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_a
     if(k != 1) throw Reeb_graph_error("internal error: a piece meets a cut saddle along several curves");
   auto is_node = [&](std::uint32_t r) { return below[r] != 1 || above[r] != 1; };
   Glued_graph out;
-  std::vector<std::uint32_t> node_number(n, no_node);
+  // From now on, up[r] holds for a node node_bit | its number (ranks stay below the bit): a
+  // walk up an arc reads one array.
+  const std::uint32_t node_bit = std::uint32_t(1) << 31;
   // A node's class lies anywhere in `classes`: it is asked for `ahead` ranks before.
   const std::uint32_t ahead = 32;
   for(std::uint32_t r = 0; r < n; ++r) {
     if(r + ahead < n && is_node(r + ahead)) prefetch(&classes[by_rank[r + ahead]]);
     if(!is_node(r)) continue;
+    up[r] = node_bit | no_node;
     const std::uint32_t v = by_rank[r];
     if(classes[v].isolated) continue;
     if(classes[v].type == Critical_point_type::regular) {
@@ -304,23 +307,25 @@ inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_a
       os << "internal error: vertex " << v << " is regular but a node of the glued graph";
       throw Reeb_graph_error(os.str());
     }
-    node_number[r] = std::uint32_t(out.nodes.size());
+    up[r] = node_bit | std::uint32_t(out.nodes.size());
     out.nodes.push_back(v);
   }
+  std::vector<unsigned char>().swap(below);
+  std::vector<unsigned char>().swap(above);
   // Every arc of the glued trees from a node starts an arc of the graph, which goes up through
   // regular vertices to the next node.
   out.members.reserve(n);
   out.arcs.reserve(out.nodes.size() + 1);   // a connected graph has one arc per node, plus its loops, minus one
   for_each_arc([&](std::uint32_t lo, std::uint32_t hi) {
-    const std::uint32_t a = glued(lo);
-    if(!is_node(a)) return;
-    Glued_graph::Arc arc{node_number[a], 0, no_node, std::uint32_t(out.members.size()), 0};
+    const std::uint32_t a = up[glued(lo)];
+    if(!(a & node_bit)) return;
+    Glued_graph::Arc arc{a & ~node_bit, 0, no_node, std::uint32_t(out.members.size()), 0};
     std::uint32_t x = glued(hi);
-    for(; !is_node(x); x = up[x]) {
+    for(; !(up[x] & node_bit); x = up[x]) {
       out.members.push_back(by_rank[x]);
       arc.smallest_vertex = (std::min)(arc.smallest_vertex, by_rank[x]);
     }
-    arc.upper = node_number[x];
+    arc.upper = up[x] & ~node_bit;
     arc.last = std::uint32_t(out.members.size());
     out.arcs.push_back(arc);
   });
