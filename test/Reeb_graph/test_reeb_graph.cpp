@@ -453,6 +453,32 @@ TEST_CASE("loop saddles: two traced saddles per loop of a closed surface, whatev
   }
 }
 
+TEST_CASE("loop saddles: the cut at every traced saddle, where half of them would do, gives the same graph")
+{
+  std::size_t fell_back = 0;   // computations where the cut at half of the saddles was undone
+  for(int g = 1; g <= 4; ++g) {
+    Mesh m = test_meshes::genus_surface(g, 3);
+    for(const auto& values : height_and_random_fields(m, 3)) {
+      const Result half = compute(m, values, CGAL::Reeb_graph_contouring::loop_saddles);
+      auto f = function_map(m, values);
+      CGAL::Reeb_graph_builder<Mesh> builder(m);
+      builder.set_contouring(CGAL::Reeb_graph_contouring::loop_saddles);
+      builder.set_cut_at_every_traced_saddle(true);
+      Result every;
+      builder(f, every.rg);
+      for(std::size_t i = 0; i < num_vertices(m); ++i) every.arc_of_vertex.push_back(builder.arc_of_vertex(i));
+      CHECK(same_graph_and_vertex_arcs(half, every, "cut at every traced saddle"));
+      if(count_multi_saddles(every.rg) == 0) {
+        // Two loops per traced saddle, where the default cuts half of the saddles.
+        CHECK_EQUAL(builder.number_of_critical_contours(), 2 * builder.number_of_traced_saddles());
+        fell_back += builder.number_of_traced_saddles() == 2 * std::size_t(g);
+      }
+      m.remove_property_map(f);
+    }
+  }
+  CHECK(fell_back > 0);
+}
+
 TEST_CASE("loop saddles: the loops of a simple saddle tell its down-arcs, as the all-saddle graph does")
 {
   std::size_t checked[3] = {0, 0, 0};   // by down-arcs: none told, 1, 2

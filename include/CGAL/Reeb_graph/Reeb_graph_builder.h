@@ -186,6 +186,12 @@ public:
   /// this exists to check that it does not.
   void set_saddle_order_seed(unsigned seed) { saddle_order_seed_ = seed; }
 
+  /// Makes the loop-saddle path of the next computations cut the mesh at every saddle it traces
+  /// (true), the way it goes when the pieces of its cut cannot tell the curves of a saddle
+  /// apart, instead of at one kind of them where it can (false, the default). The result does
+  /// not depend on it; this exists to check that it does not.
+  void set_cut_at_every_traced_saddle(bool every) { cut_at_every_traced_saddle_ = every; }
+
   /// The saddles of the last computation (input vertex indices), in increasing order of
   /// function value.
   const std::vector<std::size_t>& saddles_by_value() const { return saddles_by_value_; }
@@ -541,7 +547,8 @@ private:
   // With `check_curves` (when only some of the traced saddles are cut), returns false, leaving
   // `g` as it was, if the pieces of the part do not tell apart the three curves of each one: two
   // curves of a saddle can then lie in one piece of the cut surface and be joined through
-  // contours of other saddles, which only cutting at all the traced saddles rules out.
+  // contours of other saddles, which only cutting at all the traced saddles rules out. (With
+  // `set_cut_at_every_traced_saddle()`, it returns false whenever it checks.)
   template <class Order>
   bool cut_along_loop_saddles(const Order& order, const std::vector<std::size_t>& cut, bool check_curves,
                               const std::vector<Reeb_graph_internal::Critical_contour<Cut_mesh> >& traced_contours,
@@ -556,9 +563,9 @@ private:
     lap(times_.cut);
     Reeb_graph_internal::label_patches(part_);
     Reeb_graph_internal::Cut_graph_maker<Point_3> make_cut_graph(base(), part_, is_cut, rank);
-    const bool apart = !check_curves || std::all_of(cut.begin(), cut.end(), [&](std::size_t s) {
+    const bool apart = !check_curves || (!cut_at_every_traced_saddle_ && std::all_of(cut.begin(), cut.end(), [&](std::size_t s) {
       return make_cut_graph.curves_at(rank[s]) == 3;
-    });
+    }));
     if(apart) {
       make_cut_graph(contours_, g);
       // The sweep graph has the cut now: only the contours' points stay (the all-saddle cut
@@ -744,6 +751,7 @@ private:
   Reeb_graph_internal::Assembly assembly_;
   Reeb_graph_step_times times_;
   unsigned saddle_order_seed_ = 0;
+  bool cut_at_every_traced_saddle_ = false;
   Reeb_graph_contouring contouring_ = Reeb_graph_contouring::automatic;
   Reeb_graph_contouring used_ = Reeb_graph_contouring::all_saddles;
   std::size_t traced_saddles_ = 0;
