@@ -299,9 +299,11 @@ inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_a
   for(std::uint32_t r = 0; r < n; ++r) {
     if(r + ahead < n && is_node(r + ahead)) prefetch(&classes[by_rank[r + ahead]]);
     if(!is_node(r)) continue;
-    up[r] = node_bit | no_node;
     const std::uint32_t v = by_rank[r];
-    if(classes[v].isolated) continue;
+    if(classes[v].isolated) {   // on no arc
+      up[r] = node_bit | no_node;
+      continue;
+    }
     if(classes[v].type == Critical_point_type::regular) {
       std::ostringstream os;
       os << "internal error: vertex " << v << " is regular but a node of the glued graph";
