@@ -291,9 +291,8 @@ inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_a
     if(k != 1) throw Reeb_graph_error("internal error: a piece meets a cut saddle along several curves");
   auto is_node = [&](std::uint32_t r) { return below[r] != 1 || above[r] != 1; };
   Glued_graph out;
-  // From now on, up[r] holds for a node node_bit | its number (ranks stay below the bit): a
-  // walk up an arc reads one array.
-  const std::uint32_t node_bit = std::uint32_t(1) << 31;
+  // From now on, up[r] holds for a node node_bit | its number: a walk up an arc reads one array.
+  const std::uint32_t node_bit = tag_bit;
   // A node's class lies anywhere in `classes`: it is asked for `ahead` ranks before.
   const std::uint32_t ahead = 32;
   for(std::uint32_t r = 0; r < n; ++r) {

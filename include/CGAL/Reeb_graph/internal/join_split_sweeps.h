@@ -24,6 +24,9 @@ namespace CGAL {
 namespace Reeb_graph_internal {
 
 constexpr std::uint32_t no_node = std::uint32_t(-1);
+// Node numbers (ranks, then the virtual nodes) stay below this bit, so that the steps can tag a
+// number with it: a row in the sweep graph, a root in the sweeps' sets, a node in the glue.
+constexpr std::uint32_t tag_bit = std::uint32_t(1) << 31;
 
 // The graph the sweeps run on. Nodes [0, n) are the input vertices numbered by rank in the vertex
 // order (`by_rank` gives their input indices); nodes n + i are virtual nodes at the level of the
@@ -37,7 +40,7 @@ constexpr std::uint32_t no_node = std::uint32_t(-1);
 // to its own.
 struct Sweep_graph
 {
-  static constexpr std::uint32_t with_row = std::uint32_t(1) << 31;   // in `Links`: a row number
+  static constexpr std::uint32_t with_row = tag_bit;   // in `Links`: a row number
   static constexpr std::uint32_t absent_node = no_node - 1;
 
   // A neighbour below and one above (ranks, or no_node), or both with_row | the row, or both
@@ -157,7 +160,7 @@ struct No_sweep_visitor
 // marked with `root_bit`: the find that reaches a root reads its top with it.
 struct Sweep_sets
 {
-  static constexpr std::uint32_t root_bit = std::uint32_t(1) << 31;   // node numbers stay below
+  static constexpr std::uint32_t root_bit = tag_bit;
   std::vector<std::uint32_t> parent;
   std::vector<unsigned char> rank;
 
