@@ -630,6 +630,21 @@ TEST_CASE("a cut along all the contours that would not fit in memory is refused 
   m.remove_property_map(f);
 }
 
+TEST_CASE("loop saddles: node numbers must stay below the tag bit, else a clear error")
+{
+  // A mesh of 2^31 vertices does not fit this test: the bound itself and its message are checked.
+  namespace RGI = CGAL::Reeb_graph_internal;
+  const std::size_t limit = std::size_t(1) << 31;
+  CHECK(RGI::fits_node_numbers(limit - 1));
+  CHECK(!RGI::fits_node_numbers(limit));
+  CHECK(RGI::fits_node_numbers(limit - 10, 9));
+  CHECK(!RGI::fits_node_numbers(limit - 10, 10));
+  CHECK(!RGI::fits_node_numbers(limit + 5, 0));
+  const std::string what = RGI::too_many_nodes_for_loop_saddles(limit).what();
+  CHECK(what.find("2147483648") != std::string::npos);
+  CHECK(what.find("all_saddles") != std::string::npos);
+}
+
 TEST_CASE("exact kernel gives the same graph")
 {
   typedef CGAL::Exact_predicates_exact_constructions_kernel EK;

@@ -153,8 +153,11 @@ public:
     complete_all_saddles_ = nullptr;
     used_ = contouring_;
     sampled_contours_.clear();   // none of an earlier call
+    const bool loop_path_fits = Reeb_graph_internal::fits_node_numbers(classes_.size());
+    if(used_ == Reeb_graph_contouring::loop_saddles && !loop_path_fits)
+      throw Reeb_graph_internal::too_many_nodes_for_loop_saddles(classes_.size());
     if(used_ == Reeb_graph_contouring::automatic)
-      used_ = Reeb_graph_internal::loop_saddles_are_cheaper(base(), order, saddles_by_value_, sampled_contours_)
+      used_ = loop_path_fits && Reeb_graph_internal::loop_saddles_are_cheaper(base(), order, saddles_by_value_, sampled_contours_)
               ? Reeb_graph_contouring::loop_saddles : Reeb_graph_contouring::all_saddles;
     if(used_ == Reeb_graph_contouring::all_saddles) {
       links = Reeb_graph_internal::Vertex_links();   // frees it

@@ -43,6 +43,7 @@ inline const char* to_string(Critical_point_type t)
 enum class Reeb_graph_contouring
 {
   /// the cheaper of the two below, chosen from the number of saddles after the classification
+  /// (always the all-saddle path on a mesh of 2^31 vertices or more)
   automatic,
   /// the paper's path: trace the level set through every saddle, cut the mesh along all these
   /// critical loops and make each patch one arc (the arc embeddings go through the loops)
@@ -50,6 +51,8 @@ enum class Reeb_graph_contouring
   /// trace only the saddles that the join and split sweeps leave open (two per loop of the
   /// graph on a closed surface), cut along them, and take the rest from the contour trees of the
   /// pieces: the same graph and vertex arcs at a cost that does not grow with the contours
+  /// (its node numbers have 31 bits: on a mesh of 2^31 vertices or more it throws
+  /// `Reeb_graph_error`)
   loop_saddles
 };
 

@@ -79,6 +79,7 @@ public:
   void operator()(const std::vector<Critical_contour<Mesh> >& contours, Sweep_graph& g)
   {
     n_ = g.input_size();
+    if(!fits_node_numbers(n_, keys_.size())) throw too_many_nodes_for_loop_saddles(std::size_t(n_) + keys_.size());
     g.virtual_level.clear();
     for(const Key& k : keys_) g.virtual_level.push_back(k.first);
     link_virtual_nodes(g);

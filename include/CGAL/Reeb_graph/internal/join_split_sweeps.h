@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -27,6 +28,21 @@ constexpr std::uint32_t no_node = std::uint32_t(-1);
 // Node numbers (ranks, then the virtual nodes) stay below this bit, so that the steps can tag a
 // number with it: a row in the sweep graph, a root in the sweeps' sets, a node in the glue.
 constexpr std::uint32_t tag_bit = std::uint32_t(1) << 31;
+
+// Whether the node numbers of a mesh of n vertices, and of `virtual_nodes` more once it is cut,
+// stay below the tag bit.
+inline bool fits_node_numbers(std::size_t n, std::size_t virtual_nodes = 0)
+{
+  return n < tag_bit && virtual_nodes < tag_bit - n;
+}
+
+// The error of a mesh too big for the loop-saddle path's node numbers.
+inline Reeb_graph_error too_many_nodes_for_loop_saddles(std::size_t nodes)
+{
+  return Reeb_graph_error("the loop-saddle path numbers its nodes below 2^31, and this mesh needs " +
+                          std::to_string(nodes) + ": compute the graph by all saddles "
+                          "(Reeb_graph_contouring::all_saddles)");
+}
 
 // The graph the sweeps run on. Nodes [0, n) are the input vertices numbered by rank in the vertex
 // order (`by_rank` gives their input indices); nodes n + i are virtual nodes at the level of the
