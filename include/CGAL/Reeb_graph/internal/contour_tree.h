@@ -32,41 +32,41 @@ struct Contour_tree_arcs
 // the contour trees. Throws when they do not make a tree, which a piece with a loop would cause.
 inline Contour_tree_arcs merge_join_split_trees(const Sweep_graph& g, Merge_tree& join, Merge_tree& split)
 {
-  const std::uint32_t n = std::uint32_t(join.nodes.size());
+  const std::uint32_t n = join.size();
   auto present = [&](std::uint32_t v) { return v >= g.input_size() || !g.is_absent(v); };
   Contour_tree_arcs arcs;
   arcs.other.assign(n, no_node);
   arcs.lower.assign(n, 0);
   std::vector<std::uint32_t> leaves;
-  auto is_leaf = [&](std::uint32_t v) { return join[v].children + split[v].children == 1; };
+  auto is_leaf = [&](std::uint32_t v) { return join.children[v] + split.children[v] == 1; };
   std::size_t components = 0, removed = 0, nodes = 0;
   for(std::uint32_t v = 0; v < n; ++v) {
     if(!present(v)) continue;
     ++nodes;
-    components += join.parent(v) == no_node;
+    components += join.parent[v] == no_node;
     if(is_leaf(v)) leaves.push_back(v);
   }
   // Removes leaf v of tree `a` (where its parent w loses it) and splices it out of tree `b`,
   // where its only child takes its place under its parent.
   auto remove = [&](std::uint32_t v, Merge_tree& a, Merge_tree& b) {
-    const std::uint32_t w = a[v].parent;
+    const std::uint32_t w = a.parent[v];
     if(w == no_node) throw Reeb_graph_error("internal error: the join and split trees of a piece disagree");
     arcs.other[v] = w;
     ++removed;
-    --a[w].children;
-    a[w].child_xor ^= v;
-    const std::uint32_t c = b[v].child_xor, p = b[v].parent;
-    b[c].parent = p;
-    if(p != no_node) b[p].child_xor ^= v ^ c;
+    --a.children[w];
+    a.child_xor[w] ^= v;
+    const std::uint32_t c = b.child_xor[v], p = b.parent[v];
+    b.parent[c] = p;
+    if(p != no_node) b.child_xor[p] ^= v ^ c;
     if(is_leaf(w)) leaves.push_back(w);
   };
   while(!leaves.empty()) {
     const std::uint32_t v = leaves.back();
     leaves.pop_back();
-    if(join[v].children == 0 && split[v].children == 1) {          // a lowest node: up the join tree
+    if(join.children[v] == 0 && split.children[v] == 1) {          // a lowest node: up the join tree
       arcs.lower[v] = 1;
       remove(v, join, split);
-    } else if(split[v].children == 0 && join[v].children == 1) {   // a highest node: down the split tree
+    } else if(split.children[v] == 0 && join.children[v] == 1) {   // a highest node: down the split tree
       remove(v, split, join);
     }                                                               // else the last node of its component
   }

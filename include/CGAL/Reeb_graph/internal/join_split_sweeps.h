@@ -150,12 +150,32 @@ inline void make_sweep_graph(const std::vector<Vertex_class>& classes, const Ver
 // parent, the node at which its component grows next (above it in the join tree, below it in
 // the split tree). The children are kept as a count and a xor, which is the child when there is
 // one: all that the merge of the two trees needs.
+// One array per field, of 4 bytes per node like the ranks, rather than one of 12-byte nodes: malloc
+// keeps them wherever it keeps the other arrays by node, which at millions of vertices is its heap,
+// where the glue and the output reuse their pages once they are freed. (A block of three times that
+// size can be mapped apart and its pages given back to the system when it is freed: on the noisy 2M
+// torus of the benchmark, 53.5k page faults against 46.3k, and 5% of the time.)
 struct Merge_tree
 {
-  struct Node { std::uint32_t parent, children, child_xor; };
-  std::vector<Node> nodes;
-  Node& operator[](std::uint32_t v) { return nodes[v]; }
-  std::uint32_t parent(std::uint32_t v) const { return nodes[v].parent; }
+  std::vector<std::uint32_t> parent, children, child_xor;
+
+  std::uint32_t size() const { return std::uint32_t(parent.size()); }
+  // n nodes without parent or children, with room for the virtual nodes of a cut
+  void reset(std::size_t n, std::size_t capacity)
+  {
+    for(auto* a : {&parent, &children, &child_xor}) a->reserve(capacity);
+    parent.assign(n, no_node);
+    children.assign(n, 0);
+    child_xor.assign(n, 0);
+  }
+  void resize(std::size_t n) { for(auto* a : {&parent, &children, &child_xor}) a->resize(n); }
+  // Clears the nodes [first, last).
+  void clear(std::size_t first, std::size_t last)
+  {
+    std::fill(parent.begin() + first, parent.begin() + last, no_node);
+    std::fill(children.begin() + first, children.begin() + last, 0);
+    std::fill(child_xor.begin() + first, child_xor.begin() + last, 0);
+  }
 };
 
 // The capacity to reserve for the nodes of a sweep of n nodes, so that the sweeps of the cut
@@ -221,18 +241,17 @@ void restart_sweep(const Sweep_graph& g, std::uint32_t first, Sweep_sets& sets, 
   const std::uint32_t n = g.input_size();
   auto swept = [&](std::uint32_t v) { return v < n && (upward ? v < first : v > first); };
   sets.reset(g.size());
-  t.nodes.resize(g.size());
+  t.resize(g.size());
   // The nodes not swept (the virtual ones among them) are cleared.
-  const Merge_tree::Node cleared{no_node, 0, 0};
-  std::fill(t.nodes.begin() + (upward ? first : 0), t.nodes.begin() + (upward ? n : first + 1), cleared);
-  std::fill(t.nodes.begin() + n, t.nodes.end(), cleared);
+  t.clear(upward ? first : 0, upward ? n : first + 1);
+  t.clear(n, g.size());
   // Each swept node's parent was swept after it: going back from the last one, the parent's
   // root is known first. The top of each component (its parent not swept) is its root.
   for(std::uint32_t step = upward ? n - first : first + 1; step < n; ++step) {
     const std::uint32_t v = upward ? n - 1 - step : step;
-    const std::uint32_t p = t[v].parent;
+    const std::uint32_t p = t.parent[v];
     if(!swept(p)) {
-      t[v].parent = no_node;
+      t.parent[v] = no_node;
       sets.set_top(v, v);
     } else {
       sets.parent[v] = sets.find(p);   // one step at most: p points at its root
@@ -253,8 +272,7 @@ void sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& visit, M
   const std::uint32_t n = g.input_size();
   if(first == no_node) {
     first = upward ? 0 : n - 1;
-    t.nodes.reserve(with_room_for_cut(g.size()));
-    t.nodes.assign(g.size(), {no_node, 0, 0});
+    t.reset(g.size(), with_room_for_cut(g.size()));
     sets.reset(g.size());
   }
   auto find = [&sets](std::uint32_t x) { return sets.find(x); };
@@ -272,9 +290,9 @@ void sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& visit, M
     if(x != no_node && !(x & Sweep_graph::with_row)) {   // v joins the component of x
       const std::uint32_t r = sets.find(x), top = sets.top(r);
       visit.before_union(v, &r, 1, find);
-      t[top].parent = v;
-      t[v].child_xor = top;
-      t[v].children = 1;
+      t.parent[top] = v;
+      t.child_xor[v] = top;
+      t.children[v] = 1;
       sets.parent[v] = r;
       sets.set_top(r, v);
       visit.after_union(v, r);
@@ -290,11 +308,11 @@ void sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& visit, M
     std::uint32_t root = v;
     for(std::uint32_t r : roots) {
       const std::uint32_t top = sets.top(r);   // before the union, which may overwrite it
-      t[top].parent = v;
-      t[v].child_xor ^= top;
+      t.parent[top] = v;
+      t.child_xor[v] ^= top;
       root = sets.unite(root, r);
     }
-    t[v].children = std::uint32_t(roots.size());
+    t.children[v] = std::uint32_t(roots.size());
     sets.set_top(root, v);
     visit.after_union(v, root);
   });
