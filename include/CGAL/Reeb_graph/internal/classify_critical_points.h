@@ -153,13 +153,19 @@ Vertex_walks classify_vertices(const Mesh& m, const Order& order, std::vector<Ve
   if(links) links->ends.resize(num_vertices(m));
   std::atomic<std::size_t> halfedges(0);
   std::atomic<bool> non_triangle(false), several_borders(false);
-  // The sectors of the saddles of each range, put in index order once all ranges are done.
-  struct Range_sectors { std::size_t begin; std::vector<std::uint32_t> counts, sectors; };
+  // The sectors of the saddles of each range, put in index order once all ranges are done. Each
+  // range has room for the sectors of a saddle every 8 vertices (a noisy function has one every
+  // 10), which costs no page where it is not written, and grows past that.
+  struct Range_sectors { std::size_t begin; std::vector<std::uint32_t> start, sectors; };
   std::vector<Range_sectors> ranges;
   std::mutex ranges_mutex;
   for_each_range<ConcurrencyTag>(classes.size(), [&](std::size_t begin, std::size_t end) {
     Vertex_walks walks;
-    Range_sectors here{begin, {}, {}};
+    Range_sectors here{begin, {0}, {}};
+    if(links) {
+      here.start.reserve((end - begin) / 8 + 1);
+      here.sectors.reserve((end - begin) / 2);
+    }
     std::vector<std::pair<std::size_t, bool> > link;
     for(std::size_t i = begin; i != end; ++i) {
       const vertex_descriptor v{typename Mesh::size_type(i)};
@@ -168,9 +174,8 @@ Vertex_walks classify_vertices(const Mesh& m, const Order& order, std::vector<Ve
       if(!links) continue;
       links->ends[i] = e;
       if(c.type != Critical_point_type::saddle) continue;
-      const std::size_t before = here.sectors.size();
       saddle_sectors(v, c.on_border, m, order, link, here.sectors);
-      here.counts.push_back(std::uint32_t(here.sectors.size() - before));
+      here.start.push_back(std::uint32_t(here.sectors.size()));
     }
     halfedges += walks.halfedges;
     if(walks.non_triangle) non_triangle = true;
@@ -181,11 +186,17 @@ Vertex_walks classify_vertices(const Mesh& m, const Order& order, std::vector<Ve
   });
   if(links) {
     std::sort(ranges.begin(), ranges.end(), [](const Range_sectors& a, const Range_sectors& b) { return a.begin < b.begin; });
-    links->sector_start.assign(1, 0);
-    links->sectors.clear();
-    for(const Range_sectors& r : ranges) {
-      for(std::uint32_t count : r.counts) links->sector_start.push_back(links->sector_start.back() + count);
-      links->sectors.insert(links->sectors.end(), r.sectors.begin(), r.sectors.end());
+    if(ranges.size() == 1) {   // as they are
+      links->sector_start = std::move(ranges.front().start);
+      links->sectors = std::move(ranges.front().sectors);
+    } else {
+      links->sector_start.assign(1, 0);
+      links->sectors.clear();
+      for(const Range_sectors& r : ranges) {
+        const std::uint32_t offset = links->sector_start.back();
+        for(std::size_t k = 1; k < r.start.size(); ++k) links->sector_start.push_back(offset + r.start[k]);
+        links->sectors.insert(links->sectors.end(), r.sectors.begin(), r.sectors.end());
+      }
     }
   }
   Vertex_walks walks;

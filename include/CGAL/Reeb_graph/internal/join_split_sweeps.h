@@ -108,9 +108,9 @@ struct Sweep_graph
 };
 
 // The graph of the input vertices, numbered by rank (`rank` is the inverse of `by_rank`), from
-// their classes and links: a saddle's row holds one vertex of each of its sectors (which are all
-// its swept neighbours need), in rotation order.
-inline void make_sweep_graph(const std::vector<Vertex_class>& classes, const Vertex_links& links,
+// their classes and links (whose sectors it numbers by rank): a saddle's row holds one vertex of
+// each of its sectors (which are all its swept neighbours need), in rotation order.
+inline void make_sweep_graph(const std::vector<Vertex_class>& classes, Vertex_links& links,
                              const std::vector<std::uint32_t>& by_rank, const std::vector<std::uint32_t>& rank,
                              Sweep_graph& g)
 {
@@ -132,8 +132,8 @@ inline void make_sweep_graph(const std::vector<Vertex_class>& classes, const Ver
     else
       g.give_row(r, saddle++);
   }
-  std::vector<std::uint32_t> ranked_sectors(links.sectors.size());
-  for(std::size_t i = 0; i < ranked_sectors.size(); ++i) ranked_sectors[i] = rank[links.sectors[i]];
+  // The sectors' vertices by rank, in place: the links are not needed any more.
+  for(std::uint32_t& x : links.sectors) x = rank[x];
   // The rows by rank, as the sweeps read them.
   g.row_nodes.reserve(links.sectors.size());
   g.row_start.reserve(saddle + 1);
@@ -141,8 +141,8 @@ inline void make_sweep_graph(const std::vector<Vertex_class>& classes, const Ver
   for(std::uint32_t r = 0; r < n; ++r) {
     if(!g.has_row(r)) continue;
     const std::uint32_t k = g.row_of(r);
-    g.give_row(r, g.add_row(CGAL::make_range(ranked_sectors.data() + links.sector_start[k],
-                                             ranked_sectors.data() + links.sector_start[k + 1])));
+    g.give_row(r, g.add_row(CGAL::make_range(links.sectors.data() + links.sector_start[k],
+                                             links.sectors.data() + links.sector_start[k + 1])));
   }
 }
 
