@@ -36,6 +36,7 @@
 #include <functional>
 #include <memory>
 #include <sstream>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -543,7 +544,7 @@ private:
     join = RGI::Merge_tree();
     split = RGI::Merge_tree();
     lap(times_.contour_tree);
-    return RGI::glue_contour_trees(g, ct, classes_, loop_arc_of_vertex_);
+    return RGI::glue_contour_trees(g, ct, loop_arc_of_vertex_);
   }
 
   // Cuts the part of the mesh around the contours of the saddles `cut` and puts the cut into `g`.
@@ -597,6 +598,7 @@ private:
         RGI::prefetch(&point(later));
       }
       const std::uint32_t v = glued.nodes[i];
+      if(classes_[v].type == Critical_point_type::regular) throw_regular_node(v);
       RGI::fill_reeb_graph_node(rg[add_vertex(rg)], v, input_vertex(v), classes_[v], typename Traits::FT(order.value(v)),
                                 point(v));
     }
@@ -630,6 +632,11 @@ private:
   }
 
   const Point_3& point(std::size_t v) const { return base().point(vertex_descriptor(typename Cut_mesh::size_type(v))); }
+
+  [[noreturn]] static void throw_regular_node(std::size_t v)
+  {
+    throw Reeb_graph_error("internal error: vertex " + std::to_string(v) + " is regular but a node of the glued graph");
+  }
 
   // `members`: the vertices of the arc, upward, split into consecutive groups of (nearly) equal
   // counts, one per 16 vertices and at most four: no function value is read, the groups follow

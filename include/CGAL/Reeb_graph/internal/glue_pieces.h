@@ -22,10 +22,8 @@
 #ifndef CGAL_REEB_GRAPH_INTERNAL_GLUE_PIECES_H
 #define CGAL_REEB_GRAPH_INTERNAL_GLUE_PIECES_H
 
-#include <CGAL/Reeb_graph/internal/classify_critical_points.h>
 #include <CGAL/Reeb_graph/internal/contour_tree.h>
 #include <CGAL/Reeb_graph/internal/label_patches.h>
-#include <CGAL/Reeb_graph/internal/prefetch.h>
 #include <CGAL/Reeb_graph/internal/trace_critical_contours.h>
 
 #include <boost/graph/graph_traits.hpp>
@@ -34,7 +32,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <numeric>
-#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -267,7 +264,6 @@ inline void sort_by_ends(std::vector<Glued_graph::Arc>& arcs, std::size_t nodes)
 // become the saddle. Fills `arc_of_vertex` (by input index: the arc number, or no_node for the
 // nodes and the vertices on no face).
 inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_arcs& ct,
-                                      const std::vector<Vertex_class>& classes,
                                       std::vector<std::uint32_t>& arc_of_vertex)
 {
   const std::uint32_t n = g.input_size();
@@ -294,23 +290,14 @@ inline Glued_graph glue_contour_trees(const Sweep_graph& g, const Contour_tree_a
   Glued_graph out;
   // From now on, up[r] holds for a node node_bit | its number: a walk up an arc reads one array.
   const std::uint32_t node_bit = tag_bit;
-  // A node's class lies anywhere in `classes`: it is asked for `ahead` ranks before.
-  const std::uint32_t ahead = 32;
   for(std::uint32_t r = 0; r < n; ++r) {
-    if(r + ahead < n && is_node(r + ahead)) prefetch(&classes[by_rank[r + ahead]]);
     if(!is_node(r)) continue;
-    const std::uint32_t v = by_rank[r];
-    if(classes[v].isolated) {   // on no arc
+    if(below[r] == 0 && above[r] == 0) {   // a vertex on no face: on no arc
       up[r] = node_bit | no_node;
       continue;
     }
-    if(classes[v].type == Critical_point_type::regular) {
-      std::ostringstream os;
-      os << "internal error: vertex " << v << " is regular but a node of the glued graph";
-      throw Reeb_graph_error(os.str());
-    }
     up[r] = node_bit | std::uint32_t(out.nodes.size());
-    out.nodes.push_back(v);
+    out.nodes.push_back(by_rank[r]);
   }
   std::vector<unsigned char>().swap(below);
   std::vector<unsigned char>().swap(above);
