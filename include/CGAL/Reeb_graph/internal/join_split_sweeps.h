@@ -285,19 +285,9 @@ void sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& visit, M
     for(std::uint32_t x : roots) if(x == r) return;
     roots.push_back(r);
   };
-  g.for_each_in_order<upward>(first, [&](std::uint32_t v) {
-    const std::uint32_t x = v < n ? (upward ? links[v].below : links[v].above) : Sweep_graph::with_row | g.virtual_row[v - n];
-    if(x != no_node && !(x & Sweep_graph::with_row)) {   // v joins the component of x
-      const std::uint32_t r = sets.find(x), top = sets.top(r);
-      visit.before_union(v, &r, 1, find);
-      t.parent[top] = v;
-      t.child_xor[v] = top;
-      t.children[v] = 1;
-      sets.parent[v] = r;
-      sets.set_top(r, v);
-      visit.after_union(v, r);
-      return;
-    }
+  // A node with a row (or none below) meets several components (or none); apart from the
+  // common case, so that the sweep's loop keeps that one inline.
+  auto join_several = [&](std::uint32_t v, std::uint32_t x) {
     roots.clear();
     if(x != no_node) {
       const std::uint32_t row = x & ~Sweep_graph::with_row, lv = g.level(v);
@@ -315,6 +305,19 @@ void sweep_merge_tree(const Sweep_graph& g, Sweep_sets& sets, Visitor&& visit, M
     t.children[v] = std::uint32_t(roots.size());
     sets.set_top(root, v);
     visit.after_union(v, root);
+  };
+  g.for_each_in_order<upward>(first, [&](std::uint32_t v) {
+    const std::uint32_t x = v < n ? (upward ? links[v].below : links[v].above) : Sweep_graph::with_row | g.virtual_row[v - n];
+    if(x == no_node || (x & Sweep_graph::with_row)) return join_several(v, x);
+    // v joins the component of x
+    const std::uint32_t r = sets.find(x), top = sets.top(r);
+    visit.before_union(v, &r, 1, find);
+    t.parent[top] = v;
+    t.child_xor[v] = top;
+    t.children[v] = 1;
+    sets.parent[v] = r;
+    sets.set_top(r, v);
+    visit.after_union(v, r);
   });
 }
 
