@@ -28,6 +28,11 @@ struct Contour_tree_arcs
   std::vector<char> lower;
 };
 
+[[noreturn]] inline void throw_disagreeing_trees()
+{
+  throw Reeb_graph_error("internal error: the join and split trees of a piece disagree");
+}
+
 // Merges `join` and `split` (both consumed), the trees of the sweeps of `g`, into the arcs of
 // the contour trees. Throws when they do not make a tree, which a piece with a loop would cause.
 inline Contour_tree_arcs merge_join_split_trees(const Sweep_graph& g, Merge_tree& join, Merge_tree& split)
@@ -50,7 +55,7 @@ inline Contour_tree_arcs merge_join_split_trees(const Sweep_graph& g, Merge_tree
   // where its only child takes its place under its parent.
   auto remove = [&](std::uint32_t v, Merge_tree& a, Merge_tree& b) {
     const std::uint32_t w = a.parent[v];
-    if(w == no_node) throw Reeb_graph_error("internal error: the join and split trees of a piece disagree");
+    if(w == no_node) throw_disagreeing_trees();
     arcs.other[v] = w;
     ++removed;
     --a.children[w];
@@ -63,12 +68,12 @@ inline Contour_tree_arcs merge_join_split_trees(const Sweep_graph& g, Merge_tree
   while(!leaves.empty()) {
     const std::uint32_t v = leaves.back();
     leaves.pop_back();
-    if(join.children[v] == 0 && split.children[v] == 1) {          // a lowest node: up the join tree
-      arcs.lower[v] = 1;
-      remove(v, join, split);
-    } else if(split.children[v] == 0 && join.children[v] == 1) {   // a highest node: down the split tree
-      remove(v, split, join);
-    }                                                               // else the last node of its component
+    // A lowest node goes up the join tree, a highest one down the split tree; else v is the last
+    // node of its component. (One call of `remove`, which the compiler then inlines.)
+    const bool lowest = join.children[v] == 0 && split.children[v] == 1;
+    if(!lowest && !(split.children[v] == 0 && join.children[v] == 1)) continue;
+    arcs.lower[v] = lowest;
+    remove(v, lowest ? join : split, lowest ? split : join);
   }
   // Each component keeps its last node: one fewer removed means a node left in a cycle.
   if(nodes - removed != components) throw Reeb_graph_error("internal error: a piece of the cut surface has a loop");
