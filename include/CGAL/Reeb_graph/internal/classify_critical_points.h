@@ -186,17 +186,15 @@ Vertex_walks classify_vertices(const Mesh& m, const Order& order, std::vector<Ve
   });
   if(links) {
     std::sort(ranges.begin(), ranges.end(), [](const Range_sectors& a, const Range_sectors& b) { return a.begin < b.begin; });
-    if(ranges.size() == 1) {   // as they are
-      links->sector_start = std::move(ranges.front().start);
-      links->sectors = std::move(ranges.front().sectors);
-    } else {
-      links->sector_start.assign(1, 0);
-      links->sectors.clear();
-      for(const Range_sectors& r : ranges) {
-        const std::uint32_t offset = links->sector_start.back();
-        for(std::size_t k = 1; k < r.start.size(); ++k) links->sector_start.push_back(offset + r.start[k]);
-        links->sectors.insert(links->sectors.end(), r.sectors.begin(), r.sectors.end());
-      }
+    if(ranges.empty()) ranges.push_back(Range_sectors{0, {0}, {}});   // no vertex
+    // The first range's arrays, moved, take the others' after them.
+    links->sector_start = std::move(ranges.front().start);
+    links->sectors = std::move(ranges.front().sectors);
+    for(std::size_t i = 1; i < ranges.size(); ++i) {
+      const Range_sectors& r = ranges[i];
+      const std::uint32_t offset = links->sector_start.back();
+      for(std::size_t k = 1; k < r.start.size(); ++k) links->sector_start.push_back(offset + r.start[k]);
+      links->sectors.insert(links->sectors.end(), r.sectors.begin(), r.sectors.end());
     }
   }
   Vertex_walks walks;
