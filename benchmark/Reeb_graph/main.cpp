@@ -26,6 +26,7 @@
 #include "frames.h"
 #include "functions.h"
 #include "graph_series.h"
+#include "harness/child_process.h"
 #include "harness/context.h"
 #include "harness/format.h"
 #include "harness/measurement.h"
@@ -49,7 +50,7 @@ namespace bench {
 
 namespace {
 
-std::string run_environment()
+std::string run_environment(int pinned_cpu)
 {
   std::ostringstream os;
   struct utsname u;
@@ -61,6 +62,7 @@ std::string run_environment()
   os << ", " << sysconf(_SC_NPROCESSORS_ONLN) << " cores";
   double load[3];
   if(getloadavg(load, 3) == 3) os << ", load average " << load[0] << " " << load[1] << " " << load[2];
+  if(pinned_cpu >= 0) os << ", sequential runs on CPU " << pinned_cpu;
   return os.str();
 }
 
@@ -107,10 +109,14 @@ int main(int argc, char** argv)
 {
   using namespace bench;
   Options opt = parse_options(argc, argv);
+  if(!pin_children_to_cpu(opt.cpu)) {
+    std::cerr << "cannot run the measurements on CPU " << opt.cpu << " (--cpu any: wherever the system puts them)\n";
+    return 2;
+  }
   if(!opt.profile.empty()) return run_profile(opt);
   if(opt.quick) apply_quick_budgets(opt);
   std::filesystem::create_directories(opt.out_dir);
-  const std::string env = run_environment();
+  const std::string env = run_environment(opt.cpu);
   std::cout << "Reeb graph benchmark" << (opt.quick ? " (quick)" : "") << " on " << env << std::endl;
 #ifndef REEB_GRAPH_BENCHMARK_HAS_VTK
   opt.vtk = false;
@@ -128,7 +134,7 @@ int main(int argc, char** argv)
 
   const double wall = now_seconds() - start;
   write_table(graph_cases, function_results, frame_results, opt, (std::filesystem::path(opt.out_dir) / "table.md").string(),
-              run_environment(), library_revision(), wall);
+              run_environment(opt.cpu), library_revision(), wall);
   if(!graph_cases.empty()) write_svg(graph_cases, (std::filesystem::path(opt.out_dir) / "scaling.svg").string());
   std::cout << "wrote " << opt.out_dir << "/{table.md,scaling.svg,raw.csv} in " << fmt(wall) << " s" << std::endl;
   return 0;

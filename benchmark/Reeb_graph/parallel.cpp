@@ -19,7 +19,7 @@ void run_parallel(Context& ctx, const Mesh& mesh, Scalar_map f, int repeats, con
   c.par_status = "ok";
   for(int r = 0; r < repeats; ++r) {
     Child_result res = run_in_child([&](Kv& kv) { job_ours<CGAL::Parallel_if_available_tag>(mesh, f, r == 0, kv); },
-                                    ctx.opt.ours_budget, ctx.opt.mem_limit_gb);
+                                    ctx.opt.ours_budget, ctx.opt.mem_limit_gb, true);
     ctx.raw.row(c, "ours-parallel", r, res, "cpu=" + res.str("cpu"));
     if(res.status != "ok") { c.par_status = res.status; return; }
     t.push_back(res.num("seconds"));

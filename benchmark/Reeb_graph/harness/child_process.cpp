@@ -8,6 +8,7 @@
 
 #include <malloc.h>
 #include <poll.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -36,9 +37,22 @@ bool write_all(int fd, const std::string& s)
   return true;
 }
 
+int children_cpu = -1;
+
 } // namespace
 
-Child_result run_in_child(const std::function<void(Kv&)>& job, double budget_s, double mem_limit_gb)
+bool pin_children_to_cpu(int cpu)
+{
+  if(cpu >= 0) {
+    cpu_set_t allowed;
+    if(sched_getaffinity(0, sizeof allowed, &allowed) != 0 || cpu >= CPU_SETSIZE || !CPU_ISSET(cpu, &allowed))
+      return false;
+  }
+  children_cpu = cpu;
+  return true;
+}
+
+Child_result run_in_child(const std::function<void(Kv&)>& job, double budget_s, double mem_limit_gb, bool all_cpus)
 {
   int fds[2];
   if(pipe(fds) != 0) { Child_result r; r.status = "error"; r.message = "pipe failed"; return r; }
@@ -48,6 +62,12 @@ Child_result run_in_child(const std::function<void(Kv&)>& job, double budget_s, 
   if(pid < 0) { Child_result r; r.status = "error"; r.message = "fork failed"; return r; }
   if(pid == 0) {
     ::close(fds[0]);
+    if(children_cpu >= 0 && !all_cpus) {
+      cpu_set_t one;
+      CPU_ZERO(&one);
+      CPU_SET(children_cpu, &one);
+      sched_setaffinity(0, sizeof one, &one);
+    }
     if(mem_limit_gb > 0) {
       const long vm_kb = status_kb("VmSize:");
       struct rlimit rl;

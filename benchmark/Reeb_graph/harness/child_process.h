@@ -44,9 +44,14 @@ struct Child_result
 };
 
 // Runs `job` in a forked child, killed past `budget_s` seconds, its address space capped at
-// `mem_limit_gb` above the parent's (0: no cap). A job that throws reports only its status and
-// message (its other keys are dropped).
-Child_result run_in_child(const std::function<void(Kv&)>& job, double budget_s, double mem_limit_gb);
+// `mem_limit_gb` above the parent's (0: no cap), on the CPU of `pin_children_to_cpu` unless
+// `all_cpus` (a parallel job). A job that throws reports only its status and message (its other
+// keys are dropped).
+Child_result run_in_child(const std::function<void(Kv&)>& job, double budget_s, double mem_limit_gb,
+                          bool all_cpus = false);
+
+// The CPU the children run on from now on (-1: any). Returns false when the system refuses it.
+bool pin_children_to_cpu(int cpu);
 
 } // namespace bench
 

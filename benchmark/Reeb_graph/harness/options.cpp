@@ -50,6 +50,10 @@ Options parse_options(int argc, char** argv)
     else if(a == "--vtk-budget") opt.vtk_budget = std::atof(value().c_str());
     else if(a == "--incremental-budget") opt.incremental_budget = std::atof(value().c_str());
     else if(a == "--mem-limit-gb") opt.mem_limit_gb = std::atof(value().c_str());
+    else if(a == "--cpu") {
+      const std::string v = value();
+      opt.cpu = v == "any" ? -1 : std::atoi(v.c_str());
+    }
     else if(a == "--max-L") opt.max_L = std::size_t(std::atof(value().c_str()));
     else if(a == "--profile") opt.profile = value();
     else if(a == "--function") opt.profile_function = value();
@@ -64,7 +68,7 @@ Options parse_options(int argc, char** argv)
     else {
       std::cerr << "usage: " << argv[0]
                 << " [--quick] [--out DIR] [--data DIR] [--no-vtk] [--only SUBSTRING] [--max-n N] [--vtk-budget S]"
-                   " [--incremental-budget S] [--mem-limit-gb G] [--max-L L]\n"
+                   " [--incremental-budget S] [--mem-limit-gb G] [--max-L L] [--cpu K|any]\n"
                    "         [--sections graph,paths,functions,frames] [--function-budget S] [--frames K]\n       "
                 << argv[0] << " --profile torus:N|loop:NAME:LEVELS|FILE [--function smooth|noisy|pruned] [--repeat K] [--profile-cc] [--parallel] [--child]\n"
                    "         [--contouring automatic|all_saddles|loop_saddles]\n";
