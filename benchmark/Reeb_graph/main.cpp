@@ -109,7 +109,9 @@ int main(int argc, char** argv)
 {
   using namespace bench;
   Options opt = parse_options(argc, argv);
-  if(!pin_children_to_cpu(opt.cpu)) {
+  if(const std::optional<int> cpu = pin_children_to_cpu(opt.cpu)) {
+    opt.cpu = *cpu;
+  } else {
     std::cerr << "cannot run the measurements on CPU " << opt.cpu << " (--cpu any: wherever the system puts them)\n";
     return 2;
   }

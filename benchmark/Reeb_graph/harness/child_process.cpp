@@ -41,15 +41,17 @@ int children_cpu = -1;
 
 } // namespace
 
-bool pin_children_to_cpu(int cpu)
+std::optional<int> pin_children_to_cpu(int cpu)
 {
-  if(cpu >= 0) {
+  if(cpu != any_cpu) {
     cpu_set_t allowed;
-    if(sched_getaffinity(0, sizeof allowed, &allowed) != 0 || cpu >= CPU_SETSIZE || !CPU_ISSET(cpu, &allowed))
-      return false;
+    if(sched_getaffinity(0, sizeof allowed, &allowed) != 0) return std::nullopt;
+    if(cpu == first_cpu)
+      for(cpu = 0; cpu < CPU_SETSIZE && !CPU_ISSET(cpu, &allowed); ++cpu) {}
+    if(cpu < 0 || cpu >= CPU_SETSIZE || !CPU_ISSET(cpu, &allowed)) return std::nullopt;
   }
   children_cpu = cpu;
-  return true;
+  return cpu;
 }
 
 Child_result run_in_child(const std::function<void(Kv&)>& job, double budget_s, double mem_limit_gb, bool all_cpus)
@@ -62,7 +64,7 @@ Child_result run_in_child(const std::function<void(Kv&)>& job, double budget_s, 
   if(pid < 0) { Child_result r; r.status = "error"; r.message = "fork failed"; return r; }
   if(pid == 0) {
     ::close(fds[0]);
-    if(children_cpu >= 0 && !all_cpus) {
+    if(children_cpu != any_cpu && !all_cpus) {
       cpu_set_t one;
       CPU_ZERO(&one);
       CPU_SET(children_cpu, &one);

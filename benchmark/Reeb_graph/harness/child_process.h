@@ -12,6 +12,7 @@
 #include <functional>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -50,8 +51,11 @@ struct Child_result
 Child_result run_in_child(const std::function<void(Kv&)>& job, double budget_s, double mem_limit_gb,
                           bool all_cpus = false);
 
-// The CPU the children run on from now on (-1: any). Returns false when the system refuses it.
-bool pin_children_to_cpu(int cpu);
+constexpr int any_cpu = -1, first_cpu = -2;
+// Makes the children run on `cpu` from now on (`any_cpu`: wherever the system puts them;
+// `first_cpu`: the first CPU the program may run on). Returns the CPU they run on (or `any_cpu`),
+// nothing when the program may not run on `cpu`.
+std::optional<int> pin_children_to_cpu(int cpu);
 
 } // namespace bench
 
