@@ -62,7 +62,7 @@ std::string run_environment(int pinned_cpu)
   os << ", " << sysconf(_SC_NPROCESSORS_ONLN) << " cores";
   double load[3];
   if(getloadavg(load, 3) == 3) os << ", load average " << load[0] << " " << load[1] << " " << load[2];
-  if(pinned_cpu >= 0) os << ", sequential runs on CPU " << pinned_cpu;
+  if(pinned_cpu != any_cpu) os << ", sequential runs on CPU " << pinned_cpu;
   return os.str();
 }
 

@@ -52,7 +52,7 @@ Options parse_options(int argc, char** argv)
     else if(a == "--mem-limit-gb") opt.mem_limit_gb = std::atof(value().c_str());
     else if(a == "--cpu") {
       const std::string v = value();
-      opt.cpu = v == "any" ? -1 : std::atoi(v.c_str());
+      opt.cpu = v == "any" ? any_cpu : std::atoi(v.c_str());
     }
     else if(a == "--max-L") opt.max_L = std::size_t(std::atof(value().c_str()));
     else if(a == "--profile") opt.profile = value();

@@ -6,6 +6,8 @@
 #ifndef REEB_GRAPH_BENCHMARK_OPTIONS_H
 #define REEB_GRAPH_BENCHMARK_OPTIONS_H
 
+#include "child_process.h"
+
 #include <cstddef>
 #include <set>
 #include <string>
@@ -29,12 +31,11 @@ struct Options
   std::size_t max_L = 11000000;     // configurations with a longer predicted L are not run
   std::size_t max_L_real = 2000000; // the same for the real meshes
   double mem_limit_gb = 6;          // address-space cap of each child above the parent
-  // The CPU every sequential measurement runs on (-1: wherever the system puts it; -2: the first
-  // CPU the program may run on). Placed by the
-  // system on the 2-core VM of the benchmark, the children of one path took either about 0.31 or
-  // about 0.40 s (smooth 1M torus), and that path timed against itself read 1.24x paired; on one
-  // CPU, 1.00x.
-  int cpu = -2;
+  // The CPU every sequential measurement runs on (or any_cpu, first_cpu: see
+  // pin_children_to_cpu). Placed by the system on the 2-core VM of the benchmark, the children of
+  // one path took either about 0.31 or about 0.40 s (smooth 1M torus), and that path timed
+  // against itself read 1.24x paired; on one CPU, 1.00x.
+  int cpu = first_cpu;
   int repeats_small = 5, repeats_large = 3;
   // Where the automatic path is compared with the two forced ones (the paths section), their runs
   // are paired round by round, and more rounds narrow the spread of the paired ratio.
